@@ -1,0 +1,1 @@
+//! MET V2.0 (Marshall Engineering Thermosphere) atmosphere.

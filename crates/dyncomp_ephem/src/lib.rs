@@ -1,0 +1,1 @@
+//! DE405 Chebyshev ephemeris evaluation (Sun and Moon, geocentric).

@@ -1,0 +1,1 @@
+//! Point-mass, spherical-harmonic and third-body gravity; gravity-gradient matrix; ICGEM .gfc reader.

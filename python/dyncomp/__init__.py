@@ -1,0 +1,21 @@
+"""dyncomp: dynamics comparison for distributed space simulations.
+
+The reference federate's physics lives in the Rust extension ``dyncomp._core``; this
+package holds the scenario catalogue, log IO, importers, the comparison engine, reports
+and the command line.
+"""
+
+from importlib.metadata import PackageNotFoundError, version
+
+try:
+    __version__ = version("dyncomp")
+except PackageNotFoundError:  # pragma: no cover - running from a source tree
+    __version__ = "0.0.0"
+
+
+class DyncompInputError(ValueError):
+    """Bad user input: unknown scenario, malformed log, wrong units... The message names
+    the file, row and column (or key) at fault and what is allowed."""
+
+
+__all__ = ["DyncompInputError", "__version__"]
