@@ -260,14 +260,17 @@ mod tests {
         let tm = TimeModel::try_new([2007, 11, 20, 0, 0], 0.0, 32.0, -32.469, 32.184).unwrap();
         assert_eq!(tm, TimeModel::sim_dyncomp());
         let cases = [
-            (tm.jd_utc(0.0).jd(), 2454424.500000000),
-            (tm.jd_tai(0.0).jd(), 2454424.500370370),
-            (tm.jd_tt(0.0).jd(), 2454424.500742870),
-            (tm.jd_ut1(0.0).jd(), 2454424.499994572),
+            (tm.jd_utc(0.0).tjd(), 14424.000000000),
+            (tm.jd_tai(0.0).tjd(), 14424.000370370),
+            (tm.jd_tt(0.0).tjd(), 14424.000742870),
+            (tm.jd_ut1(0.0).tjd(), 14423.999994572),
         ];
         for (got, want) in cases {
-            println!("jd {got:.10} want {want:.9} err {:.2e}", (got - want).abs());
-            assert!((got - want).abs() < 6e-10);
+            println!(
+                "tjd {got:.12} want {want:.9} err {:.2e}",
+                (got - want).abs()
+            );
+            assert!((got - want).abs() < 5.1e-10);
         }
         let tc = tm.centuries_tt(0.0);
         println!(
