@@ -1,0 +1,171 @@
+"""The `dyncomp` command line.
+
+Exit codes: 0 success (all criteria pass), 1 a criterion failed or a comparison is incomplete,
+2 bad input or usage.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from dyncomp import DyncompInputError, __version__
+
+EXIT_OK, EXIT_FAIL, EXIT_INPUT = 0, 1, 2
+
+
+def _cmd_list(args: argparse.Namespace) -> int:
+    from dyncomp.catalogue import list_scenarios, load_scenario
+    from dyncomp.federates import ModelNotAvailableError, check_models
+
+    rows = []
+    for info in list_scenarios():
+        try:
+            check_models(load_scenario(info.id))
+            status = "runnable"
+        except ModelNotAvailableError:
+            status = "models missing"
+        except ImportError:
+            status = "engine not built"
+        rows.append((info.id, info.test_case, status, info.title))
+    w = [max(len(r[i]) for r in rows) for i in range(3)]
+    print(f"{'scenario':<{w[0]}}  {'case':<{w[1]}}  {'status':<{w[2]}}  title")
+    for r in rows:
+        print(f"{r[0]:<{w[0]}}  {r[1]:<{w[1]}}  {r[2]:<{w[2]}}  {r[3]}")
+    return EXIT_OK
+
+
+def _cmd_show(args: argparse.Namespace) -> int:
+    from dyncomp.catalogue import load_scenario
+
+    sc = load_scenario(args.scenario)
+    doc = {
+        "id": sc.id,
+        "test_case": sc.test_case,
+        "required_models": sc.required_models(),
+        "logged_only_models": sc.logged_only_models(),
+        "sha256": sc.sha256(),
+        "settings": sc.settings,
+    }
+    if args.engine_config:
+        doc["engine_config"] = sc.to_engine_config(args.engine_config)
+    print(json.dumps(doc, indent=2, default=str))
+    return EXIT_OK
+
+
+def _cmd_plan(args: argparse.Namespace) -> int:
+    from dyncomp.catalogue.io import write_text_atomic
+    from dyncomp.plan import render_plan
+
+    write_text_atomic(Path(args.out), render_plan())
+    print(f"test plan written to {args.out}")
+    return EXIT_OK
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from dyncomp.federates import FEDERATES, run_federate
+    from dyncomp.logio import write_log
+
+    log = run_federate(args.scenario, args.federate, gravity_field=args.gravity_field)
+    out = Path(args.out) / f"{args.scenario}.{FEDERATES[args.federate].log_name}.{args.format}"
+    write_log(log, out)
+    stats = log.meta.get("run_stats", {})
+    extra = ""
+    if stats:
+        extra = (
+            f" ({stats.get('steps', '?')} steps, {stats.get('derivative_evaluations', '?')} "
+            f"derivative evaluations, {stats.get('wall_time_s', 0.0):.3f} s)"
+        )
+    print(f"{args.scenario} on {args.federate}: {len(log.t)} rows -> {out}{extra}")
+    return EXIT_OK
+
+
+def _cmd_suite(args: argparse.Namespace) -> int:
+    from dyncomp.suite import suite_main
+
+    return suite_main(args.out, args.scenarios, args.jeod_dir)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from dyncomp.federates import FEDERATES
+
+    p = argparse.ArgumentParser(
+        prog="dyncomp",
+        description="Dynamics comparison for distributed space simulations (NASA JSC process).",
+    )
+    p.add_argument("--version", action="version", version=f"dyncomp {__version__}")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    s = sub.add_parser("list", help="list the scenarios of the catalogue")
+    s.set_defaults(func=_cmd_list)
+
+    s = sub.add_parser("show", help="print the resolved settings of a scenario")
+    s.add_argument("scenario")
+    s.add_argument(
+        "--engine-config",
+        choices=["reference", "reference-parity"],
+        help="also print the configuration handed to the engine in this mode",
+    )
+    s.set_defaults(func=_cmd_show)
+
+    s = sub.add_parser("plan", help="write the test plan a participating team receives")
+    s.add_argument("--out", required=True, help="Markdown file to write")
+    s.set_defaults(func=_cmd_plan)
+
+    s = sub.add_parser("run", help="run one scenario on one federate and write its log")
+    s.add_argument("scenario")
+    s.add_argument("--federate", choices=list(FEDERATES), default="reference")
+    s.add_argument("--out", default=".", help="output folder (default: current folder)")
+    s.add_argument("--format", choices=["parquet", "csv"], default="parquet")
+    s.add_argument(
+        "--gravity-field",
+        help="use this gravity field instead of the scenario's (marked as a deviation)",
+    )
+    s.set_defaults(func=_cmd_run)
+
+    s = sub.add_parser("import", help="import another federate's log (e.g. jeod-csv)")
+    s.add_argument("rest", nargs=argparse.REMAINDER)
+    s.set_defaults(func=None, delegate="import")
+
+    s = sub.add_parser("compare", help="compare two logs against the paper's criteria")
+    s.add_argument("rest", nargs=argparse.REMAINDER)
+    s.set_defaults(func=None, delegate="compare")
+
+    s = sub.add_parser("suite", help="run the whole suite on the reference federate and report")
+    s.add_argument("--out", default="dyncomp-out", help="output folder (default: dyncomp-out)")
+    s.add_argument("--scenarios", nargs="+", help="only these scenarios")
+    s.add_argument(
+        "--jeod-dir",
+        help="folder of JEOD ASCII logs (<RUN>_log_state_ASCII.csv) to compare against too",
+    )
+    s.set_defaults(func=_cmd_suite)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    # `import` and `compare` own their argument parsing.
+    if argv and argv[0] == "compare":
+        from dyncomp.compare.cli import main_compare
+
+        return main_compare(argv[1:])
+    if argv and argv[0] == "import":
+        from dyncomp.importers.cli import main_import
+
+        return main_import(argv[1:])
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:
+        return EXIT_INPUT if exc.code not in (0, None) else EXIT_OK
+    try:
+        return int(args.func(args))
+    except DyncompInputError as exc:
+        print(f"dyncomp {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_INPUT
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,144 @@
+"""`dyncomp suite`: every scenario whose models exist, on the reference federates and the analytic
+one, compared pair by pair against the paper's criteria, with one report.
+
+Pairs compared for each scenario:
+- reference vs analytic, where the analytic federate is a valid reference (point-mass Earth,
+  no other force);
+- reference vs reference-parity (the fast integrator against the JEOD-parity one);
+- reference and reference-parity vs JEOD's logged rows, when ``--jeod-dir`` points at a folder of
+  JEOD/Trick ASCII logs named ``<RUN>_log_state_ASCII.csv``.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TextIO
+
+from dyncomp import DyncompInputError
+from dyncomp.catalogue import list_scenarios, load_scenario
+from dyncomp.federates import FEDERATES, ModelNotAvailableError, check_models
+from dyncomp.logio import FederateLog, write_log
+
+
+@dataclass
+class SuiteOutcome:
+    results: list = field(default_factory=list)
+    skipped: list[tuple[str, str]] = field(default_factory=list)
+    timings: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def passed(self) -> bool:
+        return all(r.passed for r in self.results) and bool(self.results)
+
+
+class Progress:
+    """A one-line progress bar on a terminal, plain lines otherwise."""
+
+    def __init__(self, total: int, stream: TextIO = sys.stderr) -> None:
+        self.total = max(total, 1)
+        self.done = 0
+        self.stream = stream
+        self.tty = hasattr(stream, "isatty") and stream.isatty()
+
+    def step(self, label: str) -> None:
+        self.done += 1
+        width = 30
+        filled = int(width * self.done / self.total)
+        bar = "#" * filled + "-" * (width - filled)
+        line = f"[{bar}] {self.done}/{self.total} {label}"
+        if self.tty:
+            self.stream.write("\r" + line[:110].ljust(110))
+            if self.done >= self.total:
+                self.stream.write("\n")
+        else:
+            self.stream.write(line + "\n")
+        self.stream.flush()
+
+
+def _analytic_applies(scenario) -> bool:
+    translational = {"spherical_harmonics", "third_body", "drag", "wrenches"}
+    return not (translational & set(scenario.required_models())) and scenario.test_case in (
+        "TC1",
+        "TC2",
+    )
+
+
+def _jeod_state_file(jeod_dir: Path, scenario_id: str) -> Path | None:
+    """JEOD's state log for a scenario. JEOD's RUN_6C rows were made with the 48-s burn, so they
+    belong to RUN_6C_VAL, not to RUN_6C."""
+    if scenario_id == "RUN_6C":
+        return None
+    run = "RUN_6C" if scenario_id == "RUN_6C_VAL" else scenario_id
+    return jeod_dir / f"{run}_log_state_ASCII.csv"
+
+
+def run_suite(
+    out_dir: Path,
+    scenario_ids: Iterable[str] | None = None,
+    jeod_dir: Path | None = None,
+    stream: TextIO = sys.stderr,
+) -> SuiteOutcome:
+    from dyncomp.compare import compare_logs
+    from dyncomp.importers.jeod import import_jeod_csv
+    from dyncomp.report import write_html, write_json, write_junit
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    ids = list(scenario_ids) if scenario_ids else [s.id for s in list_scenarios()]
+    plan: list[tuple[object, list[str]]] = []
+    outcome = SuiteOutcome()
+    for sid in ids:
+        scenario = load_scenario(sid)
+        try:
+            check_models(scenario)
+        except ModelNotAvailableError as exc:
+            outcome.skipped.append((sid, str(exc)))
+            continue
+        feds = ["reference", "reference-parity"]
+        if _analytic_applies(scenario):
+            feds.append("analytic")
+        plan.append((scenario, feds))
+    progress = Progress(sum(len(f) for _, f in plan), stream)
+    for scenario, feds in plan:
+        logs: dict[str, FederateLog] = {}
+        for fed in feds:
+            t0 = time.perf_counter()
+            log = FEDERATES[fed].run(scenario, None)
+            outcome.timings[f"{scenario.id}.{fed}"] = time.perf_counter() - t0
+            write_log(log, out_dir / "logs" / f"{scenario.id}.{fed}.parquet")
+            logs[fed] = log
+            progress.step(f"{scenario.id} {fed} ({outcome.timings[f'{scenario.id}.{fed}']:.1f} s)")
+        pairs = [("reference", "reference-parity")]
+        if "analytic" in logs:
+            pairs.insert(0, ("reference", "analytic"))
+        if jeod_dir is not None:
+            jeod_file = _jeod_state_file(jeod_dir, scenario.id)
+            if jeod_file is not None and jeod_file.is_file():
+                logs["jeod"] = import_jeod_csv(jeod_file, scenario.id)
+                pairs += [("reference", "jeod"), ("reference-parity", "jeod")]
+        for a, b in pairs:
+            outcome.results.append(compare_logs(logs[a], logs[b]))
+    write_json(outcome.results, out_dir / "summary.json")
+    write_junit(outcome.results, out_dir / "junit.xml")
+    write_html(outcome.results, out_dir / "report.html", title="dyncomp suite")
+    return outcome
+
+
+def suite_main(out_dir: str, scenarios: list[str] | None, jeod_dir: str | None) -> int:
+    try:
+        outcome = run_suite(Path(out_dir), scenarios or None, Path(jeod_dir) if jeod_dir else None)
+    except DyncompInputError as exc:
+        print(f"dyncomp suite: {exc}", file=sys.stderr)
+        return 2
+    from dyncomp.report import render_terminal
+
+    print(render_terminal(outcome.results))
+    for sid, why in outcome.skipped:
+        print(f"not run: {sid}: {why}")
+    print(f"report: {Path(out_dir) / 'report.html'}")
+    n_pass = sum(r.passed for r in outcome.results)
+    print(f"{n_pass} comparisons passed, {len(outcome.results) - n_pass} failed")
+    return 0 if outcome.passed else 1
