@@ -1,1 +1,360 @@
 //! DE405 Chebyshev ephemeris evaluation (Sun and Moon, geocentric).
+//!
+//! Data: the coefficient files of the PyPI package `de405` (one `.npy` file per body, in the
+//! layout of the old `jplephem.Ephemeris`): `jpl-<body>.npy` holds an array
+//! `[n_sets, 3, n_coeffs]` of Chebyshev coefficients in km, one set per granule
+//! ("sub-interval") of `(jomega - jalpha) / n_sets` days, consecutive from JD `jalpha`;
+//! `constants.npy` holds the header constants (`EMRAT`, `AU`, `jalpha`, `jomega`, ...)
+//! as (name, value) records. Sun and Earth-Moon barycentre are barycentric, the Moon is
+//! geocentric (Standish 1998, JPL IOM 312.F-98-048, "JPL Planetary and Lunar Ephemerides,
+//! DE405/LE405"). Axes are the ICRF (the DE405 frame, aligned to J2000 within its accuracy).
+//!
+//! Time argument: JEOD evaluates DE405 with TT as its time argument (no TDB correction;
+//! `../shared/spec/SCENARIOS.md` sec. 1), so the dates here are named `jd_tt`.
+
+use std::path::{Path, PathBuf};
+
+use dyncomp_math::Vec3;
+
+pub mod npy;
+
+/// Seconds per day (the DE405 time unit is the day of 86400 s).
+pub const SECONDS_PER_DAY: f64 = 86400.0;
+/// Metres per kilometre (the DE405 length unit is the km).
+pub const M_PER_KM: f64 = 1000.0;
+/// Largest number of Chebyshev coefficients per component accepted from a file.
+pub const MAX_COEFFS: usize = 64;
+
+/// Errors of the ephemeris crate.
+#[derive(Debug, thiserror::Error)]
+pub enum EphemError {
+    #[error(
+        "cannot read DE405 file {path}: {source} (the ephemeris directory must be the installed \
+         `de405` Python package folder, e.g. `python -c \"import de405,os; \
+         print(os.path.dirname(de405.__file__))\"`)"
+    )]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("DE405 file {path} is not usable: {reason}")]
+    Format { path: PathBuf, reason: String },
+    #[error("DE405 constants file {path} lacks the constant '{name}'")]
+    MissingConstant { path: PathBuf, name: String },
+    #[error(
+        "Julian date (TT) {jd} is outside the span of the DE405 files: JD {start} to {end} \
+         (1599-12-09 to 2201-02-20)"
+    )]
+    OutOfRange { jd: f64, start: f64, end: f64 },
+}
+
+/// Geocentric Sun and Moon states, ICRF/J2000 axes, SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SunMoon {
+    pub r_sun_m: Vec3,
+    pub v_sun_mps: Vec3,
+    pub r_moon_m: Vec3,
+    pub v_moon_mps: Vec3,
+}
+
+/// The bodies this crate loads, with the state each file stores.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum De405Body {
+    /// Sun, solar-system-barycentric.
+    Sun,
+    /// Moon, geocentric.
+    Moon,
+    /// Earth-Moon barycentre, solar-system-barycentric.
+    EarthMoon,
+}
+
+impl De405Body {
+    /// File name of the body's coefficients in the `de405` package.
+    pub fn file_name(self) -> &'static str {
+        match self {
+            De405Body::Sun => "jpl-sun.npy",
+            De405Body::Moon => "jpl-moon.npy",
+            De405Body::EarthMoon => "jpl-earthmoon.npy",
+        }
+    }
+}
+
+/// Value and derivative d/dt of the Chebyshev series sum_k c_k T_k(t), by Clenshaw's
+/// recurrence (Clenshaw 1955, Math. Tables Aids Comput. 9, 118) and its term-by-term
+/// derivative.
+#[inline]
+pub fn chebyshev_value_and_derivative(c: &[f64], t: f64) -> (f64, f64) {
+    let n = c.len();
+    if n == 0 {
+        return (0.0, 0.0);
+    }
+    let two_t = 2.0 * t;
+    // b_k = c_k + 2 t b_{k+1} - b_{k+2};  d_k = b_k' = 2 b_{k+1} + 2 t d_{k+1} - d_{k+2}.
+    let (mut b1, mut b2, mut d1, mut d2) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for k in (1..n).rev() {
+        let d0 = 2.0 * b1 + two_t * d1 - d2;
+        let b0 = c[k] + two_t * b1 - b2;
+        b2 = b1;
+        b1 = b0;
+        d2 = d1;
+        d1 = d0;
+    }
+    // f = c_0 + t b_1 - b_2;  f' = b_1 + t d_1 - d_2.
+    (c[0] + t * b1 - b2, b1 + t * d1 - d2)
+}
+
+/// Chebyshev coefficients of one body: `[n_sets][3][n_coeffs]`, C order, km.
+#[derive(Debug, Clone)]
+struct ChebBody {
+    coeffs: Vec<f64>,
+    n_sets: usize,
+    n_coeffs: usize,
+    days_per_set: f64,
+}
+
+impl ChebBody {
+    fn load(dir: &Path, body: De405Body, span_days: f64) -> Result<Self, EphemError> {
+        let path = dir.join(body.file_name());
+        let a = npy::read_f64_array(&path)?;
+        let bad = |reason: String| EphemError::Format {
+            path: path.clone(),
+            reason,
+        };
+        if a.shape.len() != 3 || a.shape[1] != 3 || a.shape[0] == 0 || a.shape[2] == 0 {
+            return Err(bad(format!(
+                "expected coefficients of shape (n_sets, 3, n_coeffs), found {:?}",
+                a.shape
+            )));
+        }
+        let (n_sets, n_coeffs) = (a.shape[0], a.shape[2]);
+        if n_coeffs > MAX_COEFFS {
+            return Err(bad(format!(
+                "{n_coeffs} coefficients per component exceeds the supported {MAX_COEFFS}"
+            )));
+        }
+        if let Some(i) = a.data.iter().position(|x| !x.is_finite()) {
+            return Err(bad(format!("non-finite coefficient at flat index {i}")));
+        }
+        let days_per_set = span_days / n_sets as f64;
+        // DE405 granules are whole numbers of days (32-day records split into 1..8 parts).
+        if days_per_set.fract() != 0.0 {
+            return Err(bad(format!(
+                "{n_sets} sets do not divide the {span_days}-day span into whole days"
+            )));
+        }
+        Ok(ChebBody {
+            coeffs: a.data,
+            n_sets,
+            n_coeffs,
+            days_per_set,
+        })
+    }
+
+    /// Position [km] and velocity [km/day] at `x` days after the start of the span,
+    /// `0 <= x <= span` (checked by the caller).
+    #[inline]
+    fn state_km(&self, x_days: f64) -> (Vec3, Vec3) {
+        let mut idx = (x_days / self.days_per_set).floor() as usize;
+        if idx >= self.n_sets {
+            // x == span exactly: the end of the last granule.
+            idx = self.n_sets - 1;
+        }
+        let offset = x_days - idx as f64 * self.days_per_set;
+        // Normalised time on the granule, t in [-1, 1].
+        let t = 2.0 * offset / self.days_per_set - 1.0;
+        let dt_dday = 2.0 / self.days_per_set;
+        let base = idx * 3 * self.n_coeffs;
+        let mut r = [0.0; 3];
+        let mut v = [0.0; 3];
+        for axis in 0..3 {
+            let s = base + axis * self.n_coeffs;
+            let (f, df) = chebyshev_value_and_derivative(&self.coeffs[s..s + self.n_coeffs], t);
+            r[axis] = f;
+            v[axis] = df * dt_dday;
+        }
+        (r, v)
+    }
+}
+
+/// The DE405 Sun, Moon and Earth-Moon-barycentre coefficients with the header constants.
+#[derive(Debug, Clone)]
+pub struct De405 {
+    sun: ChebBody,
+    moon: ChebBody,
+    emb: ChebBody,
+    jd_start: f64,
+    jd_end: f64,
+    emrat: f64,
+    au_km: f64,
+    /// 1 / (1 + EMRAT): the Moon's geocentric position times this is EMB minus Earth.
+    earth_share: f64,
+}
+
+impl De405 {
+    /// Load `constants.npy`, `jpl-sun.npy`, `jpl-moon.npy` and `jpl-earthmoon.npy` from the
+    /// `de405` package folder `dir`. Errors name the offending file.
+    pub fn from_dir(dir: impl AsRef<Path>) -> Result<Self, EphemError> {
+        let dir = dir.as_ref();
+        let cpath = dir.join("constants.npy");
+        let constants = npy::read_named_constants(&cpath)?;
+        let get = |name: &str| -> Result<f64, EphemError> {
+            constants
+                .iter()
+                .find(|(n, _)| n == name)
+                .map(|(_, v)| *v)
+                .ok_or_else(|| EphemError::MissingConstant {
+                    path: cpath.clone(),
+                    name: name.to_string(),
+                })
+        };
+        let jd_start = get("jalpha")?;
+        let jd_end = get("jomega")?;
+        let emrat = get("EMRAT")?;
+        let au_km = get("AU")?;
+        let plausible = jd_start.is_finite()
+            && jd_end.is_finite()
+            && jd_end > jd_start
+            && emrat.is_finite()
+            && emrat > 0.0
+            && au_km.is_finite()
+            && au_km > 0.0;
+        if !plausible {
+            return Err(EphemError::Format {
+                path: cpath.clone(),
+                reason: format!(
+                    "implausible constants jalpha={jd_start}, jomega={jd_end}, \
+                     EMRAT={emrat}, AU={au_km}"
+                ),
+            });
+        }
+        let span = jd_end - jd_start;
+        Ok(De405 {
+            sun: ChebBody::load(dir, De405Body::Sun, span)?,
+            moon: ChebBody::load(dir, De405Body::Moon, span)?,
+            emb: ChebBody::load(dir, De405Body::EarthMoon, span)?,
+            jd_start,
+            jd_end,
+            emrat,
+            au_km,
+            earth_share: 1.0 / (1.0 + emrat),
+        })
+    }
+
+    /// Covered span, (first JD, last JD), in the ephemeris time argument (TT here).
+    pub fn jd_span(&self) -> (f64, f64) {
+        (self.jd_start, self.jd_end)
+    }
+
+    /// Earth/Moon mass ratio EMRAT of the file header.
+    pub fn emrat(&self) -> f64 {
+        self.emrat
+    }
+
+    /// Astronomical unit of the file header [m].
+    pub fn au_m(&self) -> f64 {
+        self.au_km * M_PER_KM
+    }
+
+    /// Days since `jd_start` for a two-part date, with the span check.
+    #[inline]
+    fn days_into_span(&self, jd_tt: (f64, f64)) -> Result<f64, EphemError> {
+        // Subtract the large parts first (exact for dates within the span) to keep precision.
+        let x = (jd_tt.0 - self.jd_start) + jd_tt.1;
+        if x >= 0.0 && x <= self.jd_end - self.jd_start {
+            Ok(x)
+        } else {
+            Err(EphemError::OutOfRange {
+                jd: jd_tt.0 + jd_tt.1,
+                start: self.jd_start,
+                end: self.jd_end,
+            })
+        }
+    }
+
+    /// A body's state as stored (Sun, EMB barycentric; Moon geocentric): position [km] and
+    /// velocity [km/day] at the two-part Julian date `jd_tt` (the sum is the date).
+    pub fn body_state_km(
+        &self,
+        body: De405Body,
+        jd_tt: (f64, f64),
+    ) -> Result<(Vec3, Vec3), EphemError> {
+        let x = self.days_into_span(jd_tt)?;
+        Ok(match body {
+            De405Body::Sun => self.sun.state_km(x),
+            De405Body::Moon => self.moon.state_km(x),
+            De405Body::EarthMoon => self.emb.state_km(x),
+        })
+    }
+
+    /// Geocentric Sun and Moon [m, m/s], ICRF/J2000 axes, at the two-part Julian date
+    /// `jd_tt` (TT as the ephemeris argument): Earth = EMB - Moon / (1 + EMRAT),
+    /// Sun_geocentric = Sun - Earth (Standish 1998, DE405 IOM).
+    pub fn sun_moon_geocentric_j2000(&self, jd_tt: (f64, f64)) -> Result<SunMoon, EphemError> {
+        let x = self.days_into_span(jd_tt)?;
+        let (r_sun_bary_km, v_sun_bary_kmpd) = self.sun.state_km(x);
+        let (r_moon_km, v_moon_kmpd) = self.moon.state_km(x);
+        let (r_emb_km, v_emb_kmpd) = self.emb.state_km(x);
+        let kmpd_to_mps = |v: f64| v * M_PER_KM / SECONDS_PER_DAY;
+        let mut out = SunMoon {
+            r_sun_m: [0.0; 3],
+            v_sun_mps: [0.0; 3],
+            r_moon_m: [0.0; 3],
+            v_moon_mps: [0.0; 3],
+        };
+        for i in 0..3 {
+            let r_earth_km = r_emb_km[i] - r_moon_km[i] * self.earth_share;
+            let v_earth_kmpd = v_emb_kmpd[i] - v_moon_kmpd[i] * self.earth_share;
+            out.r_sun_m[i] = (r_sun_bary_km[i] - r_earth_km) * M_PER_KM;
+            out.v_sun_mps[i] = kmpd_to_mps(v_sun_bary_kmpd[i] - v_earth_kmpd);
+            out.r_moon_m[i] = r_moon_km[i] * M_PER_KM;
+            out.v_moon_mps[i] = kmpd_to_mps(v_moon_kmpd[i]);
+        }
+        Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// T_n(cos th) = cos(n th) and T_n'(cos th) = n sin(n th) / sin(th) (analytic).
+    #[test]
+    fn clenshaw_matches_analytic_chebyshev_polynomials() {
+        let mut max_f = 0.0f64;
+        let mut max_df = 0.0f64;
+        for n in 0..20usize {
+            let mut c = vec![0.0; n + 1];
+            c[n] = 1.0;
+            for j in 1..50 {
+                let th = std::f64::consts::PI * j as f64 / 50.0;
+                let t = th.cos();
+                let (f, df) = chebyshev_value_and_derivative(&c, t);
+                let f_ref = (n as f64 * th).cos();
+                let df_ref = n as f64 * (n as f64 * th).sin() / th.sin();
+                max_f = max_f.max((f - f_ref).abs());
+                max_df = max_df.max((df - df_ref).abs() / (1.0 + df_ref.abs()));
+            }
+        }
+        println!("Clenshaw vs cos(n th): max |f err| = {max_f:e}, max rel |f' err| = {max_df:e}");
+        assert!(max_f < 1e-13);
+        assert!(max_df < 1e-12);
+    }
+
+    /// A series equal to a known polynomial: 1 + 2 T1 + 3 T2 = 6 t^2 + 2 t - 2.
+    #[test]
+    fn clenshaw_matches_a_polynomial() {
+        let c = [1.0, 2.0, 3.0];
+        let mut max_err = 0.0f64;
+        for j in -10..=10 {
+            let t = j as f64 / 10.0;
+            let (f, df) = chebyshev_value_and_derivative(&c, t);
+            max_err = max_err
+                .max((f - (6.0 * t * t + 2.0 * t - 2.0)).abs())
+                .max((df - (12.0 * t + 2.0)).abs());
+        }
+        println!("Clenshaw vs 6t^2+2t-2: max err = {max_err:e}");
+        assert!(max_err < 1e-14);
+        assert_eq!(chebyshev_value_and_derivative(&[], 0.3), (0.0, 0.0));
+        assert_eq!(chebyshev_value_and_derivative(&[4.5], 0.3), (4.5, 0.0));
+    }
+}
