@@ -150,17 +150,19 @@ impl ChebBody {
         })
     }
 
-    /// Position [km] and velocity [km/day] at `x` days after the start of the span,
-    /// `0 <= x <= span` (checked by the caller).
+    /// Position [km] and velocity [km/day] at `d + lo` days after the start of the span,
+    /// with `d + lo` in the span (checked by the caller). The granule is picked with the
+    /// rounded sum `x = d + lo`; the offset into it is formed as `(d - start) + lo`, which
+    /// keeps the time resolution of the small part (~1e-15 day) instead of that of `x`.
     #[inline]
-    fn state_km(&self, x_days: f64) -> (Vec3, Vec3) {
+    fn state_km(&self, d_days: f64, lo_days: f64, x_days: f64) -> (Vec3, Vec3) {
         let mut idx = (x_days / self.days_per_set).floor() as usize;
         if idx >= self.n_sets {
             // x == span exactly: the end of the last granule.
             idx = self.n_sets - 1;
         }
-        let offset = x_days - idx as f64 * self.days_per_set;
-        // Normalised time on the granule, t in [-1, 1].
+        // Exact: d and idx*days are multiples of ulp(d) and their difference is small.
+        let offset = (d_days - idx as f64 * self.days_per_set) + lo_days;
         let t = 2.0 * offset / self.days_per_set - 1.0;
         let dt_dday = 2.0 / self.days_per_set;
         let base = idx * 3 * self.n_coeffs;
@@ -255,13 +257,15 @@ impl De405 {
         self.au_km * M_PER_KM
     }
 
-    /// Days since `jd_start` for a two-part date, with the span check.
+    /// Days since `jd_start` of a two-part date as (big part, small part, rounded sum),
+    /// with the span check.
     #[inline]
-    fn days_into_span(&self, jd_tt: (f64, f64)) -> Result<f64, EphemError> {
+    fn days_into_span(&self, jd_tt: (f64, f64)) -> Result<(f64, f64, f64), EphemError> {
         // Subtract the large parts first (exact for dates within the span) to keep precision.
-        let x = (jd_tt.0 - self.jd_start) + jd_tt.1;
+        let d = jd_tt.0 - self.jd_start;
+        let x = d + jd_tt.1;
         if x >= 0.0 && x <= self.jd_end - self.jd_start {
-            Ok(x)
+            Ok((d, jd_tt.1, x))
         } else {
             Err(EphemError::OutOfRange {
                 jd: jd_tt.0 + jd_tt.1,
@@ -278,22 +282,23 @@ impl De405 {
         body: De405Body,
         jd_tt: (f64, f64),
     ) -> Result<(Vec3, Vec3), EphemError> {
-        let x = self.days_into_span(jd_tt)?;
+        let (d, lo, x) = self.days_into_span(jd_tt)?;
         Ok(match body {
-            De405Body::Sun => self.sun.state_km(x),
-            De405Body::Moon => self.moon.state_km(x),
-            De405Body::EarthMoon => self.emb.state_km(x),
+            De405Body::Sun => self.sun.state_km(d, lo, x),
+            De405Body::Moon => self.moon.state_km(d, lo, x),
+            De405Body::EarthMoon => self.emb.state_km(d, lo, x),
         })
     }
 
     /// Geocentric Sun and Moon [m, m/s], ICRF/J2000 axes, at the two-part Julian date
-    /// `jd_tt` (TT as the ephemeris argument): Earth = EMB - Moon / (1 + EMRAT),
+    /// `jd_tt` (TT as the ephemeris argument; put the whole or half days in `jd_tt.0` and
+    /// the rest in `jd_tt.1` for sub-microsecond time resolution): Earth = EMB - Moon / (1 + EMRAT),
     /// Sun_geocentric = Sun - Earth (Standish 1998, DE405 IOM).
     pub fn sun_moon_geocentric_j2000(&self, jd_tt: (f64, f64)) -> Result<SunMoon, EphemError> {
-        let x = self.days_into_span(jd_tt)?;
-        let (r_sun_bary_km, v_sun_bary_kmpd) = self.sun.state_km(x);
-        let (r_moon_km, v_moon_kmpd) = self.moon.state_km(x);
-        let (r_emb_km, v_emb_kmpd) = self.emb.state_km(x);
+        let (d, lo, x) = self.days_into_span(jd_tt)?;
+        let (r_sun_bary_km, v_sun_bary_kmpd) = self.sun.state_km(d, lo, x);
+        let (r_moon_km, v_moon_kmpd) = self.moon.state_km(d, lo, x);
+        let (r_emb_km, v_emb_kmpd) = self.emb.state_km(d, lo, x);
         let kmpd_to_mps = |v: f64| v * M_PER_KM / SECONDS_PER_DAY;
         let mut out = SunMoon {
             r_sun_m: [0.0; 3],
