@@ -4,8 +4,24 @@
 //! named columns (names and units of the interchange format, `docs/log_schema.md`).
 
 pub mod config;
+mod kernels;
+mod model;
+mod run;
 
 pub use config::ScenarioConfig;
+pub use run::run;
+
+/// Models wired into the simulation loop and working in this build (vocabulary of the binding's
+/// `available_models`).
+pub fn available_models() -> &'static [&'static str] {
+    &[
+        "point_mass_gravity",
+        "rotation",
+        "wrenches",
+        "gravity_gradient_torque",
+        "drag",
+    ]
+}
 
 /// Errors of the reference federate.
 #[derive(Debug, thiserror::Error)]
@@ -15,13 +31,21 @@ pub enum SimError {
     ModelNotBuilt { scenario: String, model: String },
     /// A configuration value is out of range or inconsistent.
     #[error("scenario {scenario}: invalid setting {key}: {reason}")]
-    InvalidConfig { scenario: String, key: String, reason: String },
+    InvalidConfig {
+        scenario: String,
+        key: String,
+        reason: String,
+    },
     /// A data file could not be read or parsed.
     #[error("data file {path}: {reason}")]
     Data { path: String, reason: String },
     /// The integration failed (step size underflow, non-finite state).
     #[error("scenario {scenario}: integration failed at t = {t_s} s: {reason}")]
-    Integration { scenario: String, t_s: f64, reason: String },
+    Integration {
+        scenario: String,
+        t_s: f64,
+        reason: String,
+    },
 }
 
 /// Work counters of one run.

@@ -1,0 +1,143 @@
+//! The equations of motion of the reference federate: the 13-element state derivative and the
+//! auxiliary quantities (accelerations, torques, forces) that the log reports.
+//!
+//! State layout (`State = [f64; 13]`): r_j2000 [m] (0..3), v_j2000 [m/s] (3..6), left-
+//! transformation quaternion J2000->body, scalar first (6..10), body rate wrt inertial in
+//! body axes [rad/s] (10..13).
+
+use dyncomp_math::{
+    add, mat_mul, mat_t_vec, mat_vec, norm, scale, sub, transpose, Mat3, Vec3, ZERO3,
+};
+
+use crate::kernels::{
+    euler_wdot, gravity_gradient_torque, point_mass_accel, point_mass_gradient, quat_rate,
+    quat_to_matrix,
+};
+
+/// Number of state components.
+pub const N: usize = 13;
+/// The integrated state.
+pub type State = [f64; N];
+
+/// r, v, q, w of a state.
+pub fn split(y: &State) -> (Vec3, Vec3, [f64; 4], Vec3) {
+    (
+        [y[0], y[1], y[2]],
+        [y[3], y[4], y[5]],
+        [y[6], y[7], y[8], y[9]],
+        [y[10], y[11], y[12]],
+    )
+}
+
+/// Quantities held constant over one integration step (JEOD's once-per-step jobs and the
+/// wrench schedule) or over one integration segment (dop853).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Held {
+    /// Sum of the scheduled forces active on the step, structural frame [N].
+    pub f_wrench_struct: Vec3,
+    /// Sum of the scheduled torques active on the step, structural frame [N m].
+    pub tau_wrench_struct: Vec3,
+    /// Density used by the drag law [kg/m^3] (0 when drag is off).
+    pub rho_drag: f64,
+}
+
+/// Derived quantities of one derivative evaluation.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Aux {
+    pub a_total_j2000: Vec3,
+    pub a_nongrav_j2000: Vec3,
+    pub a_grav_earth_j2000: Vec3,
+    pub a_grav_3body_j2000: Vec3,
+    pub wdot_body: Vec3,
+    pub tau_gg_struct: Vec3,
+    pub f_aero_struct: Vec3,
+    /// All non-gravitational external forces fed to the dynamics (wrenches + aero), structural.
+    pub f_ext_struct: Vec3,
+    /// All non-gravitational external torques (wrenches; aero torque is zero), structural.
+    pub tau_ext_struct: Vec3,
+}
+
+/// Drag settings resolved for the loop.
+#[derive(Debug, Clone, Copy)]
+pub struct Drag {
+    pub cd: f64,
+    pub area_m2: f64,
+    /// Co-rotation rate of the atmosphere about J2000 Z [rad/s].
+    pub wind_omega_radps: f64,
+}
+
+/// Resolved, immutable physics of a run plus the evaluation counter.
+pub struct Model {
+    pub mu_earth: f64,
+    pub mass_kg: f64,
+    pub inertia: Mat3,
+    pub inertia_inv: Mat3,
+    pub t_struct_to_body: Mat3,
+    pub rotation: bool,
+    pub gg_torque: bool,
+    pub drag: Option<Drag>,
+    pub evaluations: u64,
+}
+
+impl Model {
+    /// Translational and rotational state derivative (Newton's second law with point-mass Earth
+    /// gravity, drag F = -1/2 rho |v_rel|^2 Cd A v_rel_hat, Euler's equation, quaternion kinematics).
+    pub fn eval(&mut self, _t_s: f64, y: &State, held: &Held) -> (State, Aux) {
+        self.evaluations += 1;
+        let (r, v, q, w) = split(y);
+        let t_j2000_body = quat_to_matrix(q);
+        let t_body_struct = transpose(&self.t_struct_to_body);
+
+        let a_earth = point_mass_accel(self.mu_earth, r);
+        let a_3body = ZERO3;
+
+        // Drag in J2000 with the co-rotating wind w = omega (-y, x, 0) (SCENARIOS.md sec. 7).
+        let mut f_aero_j2000 = ZERO3;
+        if let Some(d) = self.drag {
+            let wind = [-d.wind_omega_radps * r[1], d.wind_omega_radps * r[0], 0.0];
+            let v_rel = sub(v, wind);
+            let vm = norm(v_rel);
+            f_aero_j2000 = scale(-0.5 * held.rho_drag * vm * d.cd * d.area_m2, v_rel);
+        }
+        let f_aero_body = mat_vec(&t_j2000_body, f_aero_j2000);
+        let f_aero_struct = mat_vec(&t_body_struct, f_aero_body);
+
+        let f_wrench_body = mat_vec(&self.t_struct_to_body, held.f_wrench_struct);
+        let f_wrench_j2000 = mat_t_vec(&t_j2000_body, f_wrench_body);
+        let a_nongrav = scale(1.0 / self.mass_kg, add(f_aero_j2000, f_wrench_j2000));
+        let a_total = add(add(a_earth, a_3body), a_nongrav);
+
+        let tau_wrench_body = mat_vec(&self.t_struct_to_body, held.tau_wrench_struct);
+        let mut tau_gg_body = ZERO3;
+        if self.gg_torque {
+            let g_j2000 = point_mass_gradient(self.mu_earth, r);
+            let g_body = mat_mul(&mat_mul(&t_j2000_body, &g_j2000), &transpose(&t_j2000_body));
+            tau_gg_body = gravity_gradient_torque(&g_body, &self.inertia);
+        }
+        let (qdot, wdot) = if self.rotation {
+            let tau = add(tau_wrench_body, tau_gg_body);
+            (
+                quat_rate(q, w),
+                euler_wdot(&self.inertia, &self.inertia_inv, w, tau),
+            )
+        } else {
+            ([0.0; 4], ZERO3)
+        };
+        let dy = [
+            v[0], v[1], v[2], a_total[0], a_total[1], a_total[2], qdot[0], qdot[1], qdot[2],
+            qdot[3], wdot[0], wdot[1], wdot[2],
+        ];
+        let aux = Aux {
+            a_total_j2000: a_total,
+            a_nongrav_j2000: a_nongrav,
+            a_grav_earth_j2000: a_earth,
+            a_grav_3body_j2000: a_3body,
+            wdot_body: wdot,
+            tau_gg_struct: mat_vec(&t_body_struct, tau_gg_body),
+            f_aero_struct,
+            f_ext_struct: add(f_aero_struct, held.f_wrench_struct),
+            tau_ext_struct: held.tau_wrench_struct,
+        };
+        (dy, aux)
+    }
+}

@@ -1,0 +1,531 @@
+//! The simulation loop: initialisation from the contract, the two integrator modes and the log.
+
+use dyncomp_math::{inverse, mat_mul, transpose, Mat3, Vec3, ZERO3};
+
+use crate::config::ScenarioConfig;
+use crate::kernels::{
+    euler_to_matrix, matrix_to_euler, matrix_to_quat, osculating_elements, quat_normalize,
+    quat_to_matrix, t_j2000_to_lvlh, w_inertial_from_lvlh_rate, EulerSeq,
+};
+use crate::model::{split, Drag, Held, Model, State};
+use crate::{RunOutput, RunStats, SimError};
+use dyncomp_dynamics::{dop853_integrate, rk4_step, Dop853Settings};
+
+/// Column store of the log, in insertion order.
+#[derive(Default)]
+struct Log {
+    cols: Vec<(String, Vec<f64>)>,
+    row: usize,
+    k: usize,
+}
+
+impl Log {
+    fn start_row(&mut self) {
+        self.k = 0;
+    }
+    fn put(&mut self, name: &str, x: f64) {
+        if self.row == 0 {
+            self.cols.push((name.to_string(), Vec::new()));
+        }
+        debug_assert_eq!(self.cols[self.k].0, name);
+        self.cols[self.k].1.push(x);
+        self.k += 1;
+    }
+    fn put3(&mut self, prefix: &str, suffix: &str, v: Vec3) {
+        for (i, c) in ["x", "y", "z"].iter().enumerate() {
+            self.put(&format!("{prefix}_{c}{suffix}"), v[i]);
+        }
+    }
+    fn put_mat(&mut self, prefix: &str, m: &Mat3) {
+        for i in 0..3 {
+            for j in 0..3 {
+                self.put(&format!("{prefix}_{i}{j}"), m[i][j]);
+            }
+        }
+    }
+    fn end_row(&mut self) {
+        self.row += 1;
+    }
+}
+
+/// x > 0 and finite.
+fn positive(x: f64) -> bool {
+    x > 0.0 && x.is_finite()
+}
+
+fn invalid(cfg: &ScenarioConfig, key: &str, reason: impl Into<String>) -> SimError {
+    SimError::InvalidConfig {
+        scenario: cfg.id.clone(),
+        key: key.to_string(),
+        reason: reason.into(),
+    }
+}
+
+fn not_built(cfg: &ScenarioConfig, model: &str) -> SimError {
+    SimError::ModelNotBuilt {
+        scenario: cfg.id.clone(),
+        model: model.to_string(),
+    }
+}
+
+fn seq(cfg: &ScenarioConfig, key: &str, name: &str) -> Result<EulerSeq, SimError> {
+    EulerSeq::parse(name).ok_or_else(|| {
+        invalid(cfg, key, format!("unknown Euler sequence {name:?}; use yaw_pitch_roll, roll_pitch_yaw or pitch_yaw_roll"))
+    })
+}
+
+/// Everything the loop needs, resolved from the contract.
+struct Setup {
+    model: Model,
+    y0: State,
+    wrenches: Vec<crate::config::Wrench>,
+    seq_lvlh: EulerSeq,
+    seq_j2000: EulerSeq,
+    constant_density: f64,
+    n_log: usize,
+}
+
+/// Initial J2000->body matrix and inertial body rate of the contract (SCENARIOS.md 10.3, 10.4).
+pub(crate) fn initial_attitude(cfg: &ScenarioConfig) -> Result<(Mat3, Vec3), SimError> {
+    let is = &cfg.initial_state;
+    let (r, v) = (is.r_j2000_m, is.v_j2000_mps);
+    let s = seq(
+        cfg,
+        "initial_state.attitude_sequence",
+        &is.attitude_sequence,
+    )?;
+    let t_ref_body = euler_to_matrix(s, is.attitude_angles_rad);
+    let t_j2000_body = match is.attitude_reference.as_str() {
+        "lvlh" => mat_mul(&t_ref_body, &t_j2000_to_lvlh(r, v)),
+        "j2000" => t_ref_body,
+        other => {
+            return Err(invalid(
+                cfg,
+                "initial_state.attitude_reference",
+                format!("{other:?}: use \"lvlh\" or \"j2000\""),
+            ))
+        }
+    };
+    let w = match is.rate_reference.as_str() {
+        "lvlh" => {
+            // Body rate wrt LVLH plus the LVLH rate [0, -|h|/r^2, 0] brought into body axes.
+            let t_lvlh_body = mat_mul(&t_j2000_body, &transpose(&t_j2000_to_lvlh(r, v)));
+            w_inertial_from_lvlh_rate(&t_lvlh_body, is.rate_body_radps, r, v)
+        }
+        "j2000" => is.rate_body_radps,
+        other => {
+            return Err(invalid(
+                cfg,
+                "initial_state.rate_reference",
+                format!("{other:?}: use \"lvlh\" or \"j2000\""),
+            ))
+        }
+    };
+    Ok((t_j2000_body, w))
+}
+
+fn setup(cfg: &ScenarioConfig) -> Result<Setup, SimError> {
+    if cfg.gravity.field.is_some() {
+        return Err(not_built(
+            cfg,
+            "spherical_harmonics (crate dyncomp_gravity)",
+        ));
+    }
+    if cfg.gravity.sun.enabled || cfg.gravity.moon.enabled {
+        return Err(not_built(
+            cfg,
+            "third_body with ephemeris_de405 (crate dyncomp_ephem)",
+        ));
+    }
+    if !positive(cfg.gravity.mu_earth_m3ps2) {
+        return Err(invalid(cfg, "gravity.mu_earth_m3ps2", "must be positive"));
+    }
+    if !matches!(cfg.atmosphere.model.as_str(), "met2" | "none") {
+        return Err(invalid(
+            cfg,
+            "atmosphere.model",
+            format!("{:?}: use \"met2\" or \"none\"", cfg.atmosphere.model),
+        ));
+    }
+    let drag = if cfg.drag.enabled {
+        match cfg.drag.constant_density_kgpm3 {
+            Some(_) => Some(Drag {
+                cd: cfg.drag.cd,
+                area_m2: cfg.drag.area_m2,
+                wind_omega_radps: cfg.drag.wind_omega_radps,
+            }),
+            None => {
+                return Err(not_built(
+                    cfg,
+                    "drag with atmosphere_met2 density (crate dyncomp_atmos)",
+                ))
+            }
+        }
+    } else {
+        None
+    };
+    let m = &cfg.mass;
+    if !positive(m.mass_kg) {
+        return Err(invalid(cfg, "mass.mass_kg", "must be positive"));
+    }
+    let inertia_inv = inverse(&m.inertia_body_kgm2)
+        .ok_or_else(|| invalid(cfg, "mass.inertia_body_kgm2", "singular inertia tensor"))?;
+    let dt_log = cfg.log_interval_s;
+    if !positive(dt_log) || !(positive(cfg.duration_s) || cfg.duration_s == 0.0) {
+        return Err(invalid(
+            cfg,
+            "log_interval_s",
+            "log interval must be positive and duration non-negative",
+        ));
+    }
+    let n_log = (cfg.duration_s / dt_log).round() as usize;
+    if (n_log as f64 * dt_log - cfg.duration_s).abs() > 1e-9 * cfg.duration_s.max(1.0) {
+        return Err(invalid(
+            cfg,
+            "duration_s",
+            "must be a whole number of log intervals",
+        ));
+    }
+    let (t0, w0) = initial_attitude(cfg)?;
+    let q0 = matrix_to_quat(&t0);
+    let (r, v) = (cfg.initial_state.r_j2000_m, cfg.initial_state.v_j2000_mps);
+    let y0 = [
+        r[0], r[1], r[2], v[0], v[1], v[2], q0[0], q0[1], q0[2], q0[3], w0[0], w0[1], w0[2],
+    ];
+    Ok(Setup {
+        model: Model {
+            mu_earth: cfg.gravity.mu_earth_m3ps2,
+            mass_kg: m.mass_kg,
+            inertia: m.inertia_body_kgm2,
+            inertia_inv,
+            t_struct_to_body: m.t_struct_to_body,
+            rotation: cfg.rotation,
+            gg_torque: cfg.gravity_gradient_torque,
+            drag,
+            evaluations: 0,
+        },
+        y0,
+        wrenches: cfg.wrenches.clone(),
+        seq_lvlh: seq(cfg, "euler_sequences.lvlh", &cfg.euler_sequences.lvlh)?,
+        seq_j2000: seq(cfg, "euler_sequences.j2000", &cfg.euler_sequences.j2000)?,
+        constant_density: cfg.drag.constant_density_kgpm3.unwrap_or(0.0),
+        n_log,
+    })
+}
+
+/// The held quantities for a step (or segment) starting at `t`: wrenches active on [t_on, t_off).
+fn held_at(s: &Setup, t: f64) -> Held {
+    let mut h = Held {
+        f_wrench_struct: ZERO3,
+        tau_wrench_struct: ZERO3,
+        rho_drag: 0.0,
+    };
+    for w in &s.wrenches {
+        if w.t_on_s <= t && t < w.t_off_s {
+            for i in 0..3 {
+                h.f_wrench_struct[i] += w.force_struct_n[i];
+                h.tau_wrench_struct[i] += w.torque_struct_nm[i];
+            }
+        }
+    }
+    if s.model.drag.is_some() {
+        h.rho_drag = s.constant_density;
+    }
+    h
+}
+
+/// One log row from the state at `t` (accelerations: the value the step starting at `t` uses).
+fn log_row(s: &mut Setup, log: &mut Log, t: f64, y: &State) {
+    let held = held_at(s, t);
+    let evals = s.model.evaluations;
+    let (_, aux) = s.model.eval(t, y, &held);
+    s.model.evaluations = evals; // logging evaluations are not integration work
+    let (r, v, q, w) = split(y);
+    let t_j2000_body = quat_to_matrix(q);
+    let t_lvlh_body = mat_mul(&t_j2000_body, &transpose(&t_j2000_to_lvlh(r, v)));
+    let el = osculating_elements(s.model.mu_earth, r, v);
+    log.start_row();
+    log.put("t_s", t);
+    log.put3("r_j2000", "_m", r);
+    log.put3("v_j2000", "_mps", v);
+    log.put3("a_j2000", "_mps2", aux.a_total_j2000);
+    log.put3("a_nongrav_j2000", "_mps2", aux.a_nongrav_j2000);
+    for (name, x) in ["sma_m", "ecc", "inc_rad", "raan_rad", "argp_rad", "ta_rad"]
+        .iter()
+        .zip(el)
+    {
+        log.put(name, x);
+    }
+    for (c, x) in ["s", "x", "y", "z"].iter().zip(q) {
+        log.put(&format!("q_j2000_body_{c}"), x);
+    }
+    log.put_mat("T_j2000_body", &t_j2000_body);
+    let e_lvlh = matrix_to_euler(s.seq_lvlh, &t_lvlh_body);
+    let e_j2000 = matrix_to_euler(s.seq_j2000, &t_j2000_body);
+    for i in 0..3 {
+        log.put(&format!("euler_lvlh_{}_rad", i + 1), e_lvlh[i]);
+    }
+    for i in 0..3 {
+        log.put(&format!("euler_j2000_{}_rad", i + 1), e_j2000[i]);
+    }
+    log.put3("w_body", "_radps", w);
+    log.put3("wdot_body", "_radps2", aux.wdot_body);
+    log.put3("a_grav_earth_j2000", "_mps2", aux.a_grav_earth_j2000);
+    log.put3("a_grav_3body_j2000", "_mps2", aux.a_grav_3body_j2000);
+    log.put3("f_aero_struct", "_N", aux.f_aero_struct);
+    log.put3("tau_aero_struct", "_Nm", ZERO3);
+    log.put3("f_ext_struct", "_N", aux.f_ext_struct);
+    log.put3("tau_ext_struct", "_Nm", aux.tau_ext_struct);
+    log.put3("tau_gg_struct", "_Nm", aux.tau_gg_struct);
+    log.end_row();
+}
+
+fn check_finite(cfg: &ScenarioConfig, t: f64, y: &State) -> Result<(), SimError> {
+    if y.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(SimError::Integration {
+            scenario: cfg.id.clone(),
+            t_s: t,
+            reason: "non-finite state".into(),
+        })
+    }
+}
+
+/// JEOD-parity fixed-step RK4: held quantities refreshed at the start of every step, wrench
+/// switches applied before the step starting at that time, quaternion normalised after each step.
+fn run_rk4(
+    cfg: &ScenarioConfig,
+    s: &mut Setup,
+    log: &mut Log,
+    stats: &mut RunStats,
+) -> Result<(), SimError> {
+    let dt = cfg.integrator.step_s;
+    if !positive(dt) {
+        return Err(invalid(cfg, "integrator.step_s", "must be positive"));
+    }
+    let per_log = (cfg.log_interval_s / dt).round() as usize;
+    if per_log == 0 || (per_log as f64 * dt - cfg.log_interval_s).abs() > 1e-12 * cfg.log_interval_s
+    {
+        return Err(invalid(
+            cfg,
+            "integrator.step_s",
+            "the log interval must be a whole number of steps",
+        ));
+    }
+    for w in &cfg.wrenches {
+        for (key, tw) in [("t_on_s", w.t_on_s), ("t_off_s", w.t_off_s)] {
+            if ((tw / dt).round() * dt - tw).abs() > 1e-9 {
+                return Err(invalid(
+                    cfg,
+                    &format!("wrenches[{}].{key}", w.name),
+                    "rk4_parity needs switching times on the step grid",
+                ));
+            }
+        }
+    }
+    let mut y = s.y0;
+    log_row(s, log, 0.0, &y);
+    let total = s.n_log * per_log;
+    for n in 0..total {
+        let t = n as f64 * dt;
+        let held = held_at(s, t);
+        let model = &mut s.model;
+        let mut sys = |tt: f64, yy: &State| model.eval(tt, yy, &held).0;
+        y = rk4_step(&mut sys, t, &y, dt);
+        let qn = quat_normalize([y[6], y[7], y[8], y[9]]);
+        y[6..10].copy_from_slice(&qn);
+        stats.steps += 1;
+        if (n + 1) % per_log == 0 {
+            let tl = (n + 1) as f64 * dt;
+            check_finite(cfg, tl, &y)?;
+            log_row(s, log, tl, &y);
+        }
+    }
+    Ok(())
+}
+
+/// Per-component absolute tolerances of DOP853 from the contract's `atol` (read as metres):
+/// velocity scaled by 1e-3 1/s (orbital rate), quaternion by 1e-7 1/m (1 m at ~7000 km),
+/// body rate by 1e-10 1/(m s).
+fn dop853_atol(atol_m: f64) -> [f64; 13] {
+    let mut a = [0.0; 13];
+    for i in 0..3 {
+        a[i] = atol_m;
+        a[3 + i] = atol_m * 1e-3;
+        a[10 + i] = atol_m * 1e-10;
+    }
+    for i in 6..10 {
+        a[i] = atol_m * 1e-7;
+    }
+    a
+}
+
+/// Adaptive DOP853 with dense output on the log grid, restarted at every wrench switching time.
+fn run_dop853(
+    cfg: &ScenarioConfig,
+    s: &mut Setup,
+    log: &mut Log,
+    stats: &mut RunStats,
+) -> Result<(), SimError> {
+    let ic = &cfg.integrator;
+    if !positive(ic.rtol) || !positive(ic.atol) {
+        return Err(invalid(
+            cfg,
+            "integrator.rtol",
+            "dop853 needs positive rtol and atol",
+        ));
+    }
+    let t_end = s.n_log as f64 * cfg.log_interval_s;
+    let mut bounds: Vec<f64> = vec![0.0, t_end];
+    for w in &cfg.wrenches {
+        for tw in [w.t_on_s, w.t_off_s] {
+            if tw > 0.0 && tw < t_end {
+                bounds.push(tw);
+            }
+        }
+    }
+    bounds.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    bounds.dedup();
+    let log_times: Vec<f64> = (0..=s.n_log)
+        .map(|k| k as f64 * cfg.log_interval_s)
+        .collect();
+    let settings = Dop853Settings::<13> {
+        rtol: ic.rtol,
+        atol: ic.atol,
+        h_init: ic.step_s.max(0.0),
+        h_max: 0.0,
+        max_steps: 50_000_000,
+        atol_vec: Some(dop853_atol(ic.atol)),
+    };
+    let mut y = s.y0;
+    let mut rows: Vec<(f64, State)> = Vec::with_capacity(log_times.len());
+    for seg in bounds.windows(2) {
+        let (a, b) = (seg[0], seg[1]);
+        let last = b == t_end;
+        let outs: Vec<f64> = log_times
+            .iter()
+            .copied()
+            .filter(|&t| t >= a && (t < b || (last && t <= b)))
+            .collect();
+        let held = held_at(s, a);
+        let model = &mut s.model;
+        let mut sys = |tt: f64, yy: &State| model.eval(tt, yy, &held).0;
+        let mut on_out = |t: f64, yy: &State| rows.push((t, *yy));
+        let st =
+            dop853_integrate(&mut sys, a, &y, b, &outs, &settings, &mut on_out).map_err(|e| {
+                SimError::Integration {
+                    scenario: cfg.id.clone(),
+                    t_s: a,
+                    reason: e.to_string(),
+                }
+            })?;
+        stats.steps += st.steps;
+        stats.rejected_steps += st.rejected;
+        y = st.y_end;
+        let qn = quat_normalize([y[6], y[7], y[8], y[9]]);
+        y[6..10].copy_from_slice(&qn);
+    }
+    for (t, mut yy) in rows {
+        check_finite(cfg, t, &yy)?;
+        let qn = quat_normalize([yy[6], yy[7], yy[8], yy[9]]);
+        yy[6..10].copy_from_slice(&qn);
+        log_row(s, log, t, &yy);
+    }
+    Ok(())
+}
+
+/// Run one resolved scenario.
+pub fn run(cfg: &ScenarioConfig) -> Result<RunOutput, SimError> {
+    let mut s = setup(cfg)?;
+    let mut log = Log::default();
+    let mut stats = RunStats::default();
+    match cfg.integrator.method.as_str() {
+        "rk4_parity" => run_rk4(cfg, &mut s, &mut log, &mut stats)?,
+        "dop853" => run_dop853(cfg, &mut s, &mut log, &mut stats)?,
+        other => {
+            return Err(invalid(
+                cfg,
+                "integrator.method",
+                format!("{other:?}: use \"rk4_parity\" or \"dop853\""),
+            ))
+        }
+    }
+    stats.derivative_evaluations = s.model.evaluations;
+    let constants = constants(cfg);
+    let mut models = vec![
+        (
+            "gravity_earth".to_string(),
+            format!("point mass, mu = {:e} m^3/s^2", cfg.gravity.mu_earth_m3ps2),
+        ),
+        (
+            "integrator".to_string(),
+            format!("{} step {} s", cfg.integrator.method, cfg.integrator.step_s),
+        ),
+        (
+            "rotation".to_string(),
+            if cfg.rotation {
+                "propagated (quaternion normalised after each step)".into()
+            } else {
+                "held".into()
+            },
+        ),
+        (
+            "gravity_gradient_torque".to_string(),
+            if cfg.gravity_gradient_torque {
+                "point-mass Earth".into()
+            } else {
+                "off".into()
+            },
+        ),
+        (
+            "drag".to_string(),
+            if cfg.drag.enabled {
+                format!(
+                    "Cd {} A {} m^2 constant rho {:?}",
+                    cfg.drag.cd, cfg.drag.area_m2, cfg.drag.constant_density_kgpm3
+                )
+            } else {
+                "off".into()
+            },
+        ),
+        (
+            "wrenches".to_string(),
+            format!("{} scheduled, active on [t_on, t_off)", cfg.wrenches.len()),
+        ),
+    ];
+    if cfg.atmosphere.model == "met2" {
+        models.push((
+            "atmosphere".to_string(),
+            "MET not built yet: rho_kgpm3/temp_K omitted".into(),
+        ));
+    }
+    models.push((
+        "earth_orientation".to_string(),
+        "not built yet: r_ecef, geodetic and RNP columns omitted".into(),
+    ));
+    let _ = ZERO3;
+    Ok(RunOutput {
+        columns: log.cols,
+        constants_start: constants.clone(),
+        constants_end: constants,
+        models,
+        stats,
+    })
+}
+
+/// The constants of test case 1 from the models in use.
+fn constants(cfg: &ScenarioConfig) -> Vec<(String, f64)> {
+    let f = 1.0 / cfg.earth.flattening_inv;
+    vec![
+        ("mu_earth_m3ps2".into(), cfg.gravity.mu_earth_m3ps2),
+        ("r_eq_earth_m".into(), cfg.earth.r_eq_m),
+        ("flattening_inv_earth".into(), cfg.earth.flattening_inv),
+        ("r_pol_earth_m".into(), cfg.earth.r_eq_m * (1.0 - f)),
+        ("e2_earth".into(), f * (2.0 - f)),
+        ("omega_earth_radps".into(), cfg.earth.omega_radps),
+        ("mu_sun_m3ps2".into(), cfg.gravity.sun.mu_m3ps2),
+        ("mu_moon_m3ps2".into(), cfg.gravity.moon.mu_m3ps2),
+        ("r_ref_gravity_m".into(), cfg.gravity.r_ref_m),
+    ]
+}

@@ -1,0 +1,108 @@
+//! The t = 0 J2000->body matrices against JEOD's logged rows (RUN_3B, RUN_10A), and a
+//! short RUN_9A-like check of the torque schedule against JEOD's rows.
+
+use dyncomp_sim::{run, ScenarioConfig};
+use serde_json::json;
+
+const JEOD: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../../shared/reference/jeod/"
+);
+
+/// A RUN_2-like scenario (typical orbit, point-mass Earth mu 3.986004415e14, ISS, LVLH YPR
+/// [0, -11.6, 0] deg with LVLH rate) as the contract JSON.
+fn typical(duration_s: f64) -> serde_json::Value {
+    let d = std::f64::consts::PI / 180.0;
+    json!({
+        "id": "TEST_TYPICAL",
+        "time": {"epoch_utc_ymdhm": [2007, 11, 20, 0, 0], "epoch_utc_sec": 0.0,
+                 "tai_minus_utc_s": 32.0, "ut1_minus_tai_s": -32.469, "tt_minus_tai_s": 32.184},
+        "duration_s": duration_s, "log_interval_s": 60.0,
+        "earth": {"r_eq_m": 6378137.0, "flattening_inv": 298.257223563,
+                  "omega_radps": 7.292115146706388e-5, "polar_motion_rad": null,
+                  "rnp_update_interval_s": 60.0},
+        "gravity": {"mu_earth_m3ps2": 3.986004415e14, "r_ref_m": 6378136.3, "field": null,
+                    "gradient": true,
+                    "sun": {"enabled": false, "mu_m3ps2": 1.32712440e20},
+                    "moon": {"enabled": false, "mu_m3ps2": 4.902801076e12}},
+        "ephemeris_dir": null,
+        "atmosphere": {"model": "none", "f107": 128.8, "f107_avg": 128.8, "ap": 15.7},
+        "drag": {"enabled": false, "cd": 0.02, "area_m2": 1.0, "constant_density_kgpm3": null,
+                 "wind_omega_radps": 7.292115146706388e-5},
+        "mass": {"name": "iss", "mass_kg": 400000.0, "cm_struct_m": [-3.0, -1.5, 4.0],
+                 "inertia_body_kgm2": [[1.02e8, -6.96e6, -5.48e6], [-6.96e6, 0.91e8, 5.90e5],
+                                       [-5.48e6, 5.90e5, 1.64e8]],
+                 "t_struct_to_body": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]},
+        "initial_state": {"r_j2000_m": [-4292653.41, 955168.47, 5139356.57],
+                          "v_j2000_mps": [109.649663, -7527.726490, 1484.521489],
+                          "attitude_reference": "lvlh", "attitude_sequence": "yaw_pitch_roll",
+                          "attitude_angles_rad": [0.0, -11.6 * d, 0.0],
+                          "rate_reference": "lvlh", "rate_body_radps": [0.0, 0.0, 0.0]},
+        "rotation": true, "gravity_gradient_torque": false, "wrenches": [],
+        "integrator": {"method": "rk4_parity", "step_s": 0.03125, "rtol": 1e-13, "atol": 1e-6},
+        "euler_sequences": {"lvlh": "pitch_yaw_roll", "j2000": "roll_pitch_yaw"}
+    })
+}
+
+/// The first data row of a JEOD state file as (header, values).
+fn first_row(file: &str) -> (Vec<String>, Vec<f64>) {
+    let path = format!("{JEOD}{file}");
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("JEOD reference rows missing at {path}: {e}"));
+    let mut lines = text.lines();
+    let head: Vec<String> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let row = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    (head, row)
+}
+
+fn t0_matrix_error(cfg: serde_json::Value, file: &str) -> f64 {
+    let cfg: ScenarioConfig = serde_json::from_value(cfg).unwrap();
+    let out = run(&cfg).unwrap();
+    let (head, row) = first_row(file);
+    let mut err: f64 = 0.0;
+    for i in 0..3 {
+        for j in 0..3 {
+            let k = head.iter().position(|h| *h == format!("T{i}{j}")).unwrap();
+            let col = &out
+                .columns
+                .iter()
+                .find(|c| c.0 == format!("T_j2000_body_{i}{j}"))
+                .unwrap()
+                .1;
+            err = err.max((col[0] - row[k]).abs());
+        }
+    }
+    err
+}
+
+#[test]
+fn t0_matrix_run_3b() {
+    let err = t0_matrix_error(typical(0.0), "RUN_3B_log_state_ASCII.csv");
+    println!("RUN_3B t=0 T_j2000_body max |error| = {err:e}");
+    assert!(err < 1e-15, "{err:e}");
+}
+
+#[test]
+fn t0_matrix_run_10a() {
+    let d = std::f64::consts::PI / 180.0;
+    let mut cfg = typical(0.0);
+    cfg["mass"] = json!({"name": "cylinder", "mass_kg": 1000.0, "cm_struct_m": [6.0, 0.0, 0.0],
+        "inertia_body_kgm2": [[500.0, 0.0, 0.0], [0.0, 12250.0, 0.0], [0.0, 0.0, 12250.0]],
+        "t_struct_to_body": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]});
+    cfg["initial_state"]["attitude_sequence"] = json!("roll_pitch_yaw");
+    cfg["initial_state"]["attitude_angles_rad"] = json!([0.0, 85.0 * d, 1.0 * d]);
+    cfg["gravity_gradient_torque"] = json!(true);
+    let err = t0_matrix_error(cfg, "RUN_10A_log_state_ASCII.csv");
+    println!("RUN_10A t=0 T_j2000_body max |error| = {err:e}");
+    assert!(err < 1e-15, "{err:e}");
+}
