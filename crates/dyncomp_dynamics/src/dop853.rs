@@ -142,6 +142,8 @@ pub struct Dop853<const N: usize> {
     y: [f64; N],
     h: f64,
     fcur: [f64; N],
+    /// Low-order bits of `y` lost in `y + h * sum(b k)` (compensated summation).
+    y_comp: [f64; N],
     k: [[f64; N]; 16],
     // State at the start of the last accepted step, its step and the dense coefficients.
     t_old: f64,
@@ -192,6 +194,7 @@ impl<const N: usize> Dop853<N> {
             y: *y0,
             h: 0.0,
             fcur: [0.0; N],
+            y_comp: [0.0; N],
             k: [[0.0; N]; 16],
             t_old: t0,
             y_old: *y0,
@@ -328,6 +331,7 @@ impl<const N: usize> Dop853<N> {
             return Err(DynamicsError::NonFiniteState { t: self.t, index });
         }
         self.y = *y;
+        self.y_comp = [0.0; N];
         self.restart(sys)
     }
 
@@ -380,6 +384,7 @@ impl<const N: usize> Dop853<N> {
             }
             // 8th-order solution and the two error estimates.
             let mut y_new = [0.0; N];
+            let mut comp_new = [0.0; N];
             let mut err5 = 0.0;
             let mut err3 = 0.0;
             for i in 0..N {
@@ -392,7 +397,10 @@ impl<const N: usize> Dop853<N> {
                     e5 += E5[j] * kj;
                     e3 += (A[12][j] - BHH[j]) * kj;
                 }
-                y_new[i] = self.y[i] + h * b8;
+                // Kahan: add the increment together with the bits lost previously.
+                let incr = h * b8 + self.y_comp[i];
+                y_new[i] = self.y[i] + incr;
+                comp_new[i] = incr - (y_new[i] - self.y[i]);
                 let sk = self.settings.atol_i(i)
                     + self.settings.rtol * self.y[i].abs().max(y_new[i].abs());
                 let sk = if sk > 0.0 { sk } else { f64::MIN_POSITIVE };
@@ -430,6 +438,7 @@ impl<const N: usize> Dop853<N> {
                 self.h_old = h;
                 self.t = t_new;
                 self.y = y_new;
+                self.y_comp = comp_new;
                 self.fcur = self.k[12];
                 self.has_step = true;
                 self.dense_ready = false;

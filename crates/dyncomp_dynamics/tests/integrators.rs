@@ -1,0 +1,474 @@
+//! Integrator verification against the analytic two-body (Kepler) solution.
+//!
+//! Orbit: the "typical" ISS initial state of spec/SCENARIOS.md sec. 10.1 with
+//! mu = 3.986004415e14 m^3/s^2.
+
+use dyncomp_dynamics::{
+    dop853_integrate, rk4_step, Dop853, Dop853Settings, DynamicsError, OdeSystem,
+};
+
+const MU: f64 = 3.986004415e14;
+const R0: [f64; 3] = [-4292653.41, 955168.47, 5139356.57];
+const V0: [f64; 3] = [109.649663, -7527.726490, 1484.521489];
+const EIGHT_HOURS: f64 = 28800.0;
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+fn dist(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y) * (x - y))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// Two-body problem with an exact evaluation counter.
+struct Kepler {
+    mu: f64,
+    calls: u64,
+}
+
+impl OdeSystem<6> for Kepler {
+    fn deriv(&mut self, _t: f64, y: &[f64; 6]) -> [f64; 6] {
+        self.calls += 1;
+        let r2 = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
+        let k = -self.mu / (r2 * r2.sqrt());
+        [y[3], y[4], y[5], k * y[0], k * y[1], k * y[2]]
+    }
+}
+
+/// Analytic elliptic two-body solution: Kepler's equation in difference form for the change
+/// of eccentric anomaly dE and the Lagrange f and g functions (Battin, An Introduction to the
+/// Mathematics and Methods of Astrodynamics, sec. 4.3/4.4), free of divisions by e.
+struct KeplerOrbit {
+    r0: [f64; 3],
+    v0: [f64; 3],
+    r0n: f64,
+    a: f64,
+    n: f64,
+    /// e cos E0 and e sin E0.
+    ec0: f64,
+    es0: f64,
+}
+
+impl KeplerOrbit {
+    fn new(r: [f64; 3], v: [f64; 3], mu: f64) -> Self {
+        let rn = dot(r, r).sqrt();
+        let a = 1.0 / (2.0 / rn - dot(v, v) / mu);
+        Self {
+            r0: r,
+            v0: v,
+            r0n: rn,
+            a,
+            n: (mu / (a * a * a)).sqrt(),
+            ec0: 1.0 - rn / a,
+            es0: dot(r, v) / (mu * a).sqrt(),
+        }
+    }
+
+    fn e(&self) -> f64 {
+        self.ec0.hypot(self.es0)
+    }
+
+    fn state(&self, t: f64, mu: f64) -> [f64; 6] {
+        // n t = dE - ec0 sin dE + es0 (1 - cos dE)
+        let m = self.n * t;
+        let mut de = m;
+        for _ in 0..60 {
+            let (s, c) = de.sin_cos();
+            let f = de - self.ec0 * s + self.es0 * (1.0 - c) - m;
+            let fp = 1.0 - self.ec0 * c + self.es0 * s;
+            let d = f / fp;
+            de -= d;
+            if d.abs() < 1e-15 {
+                break;
+            }
+        }
+        let (s, c) = de.sin_cos();
+        let a = self.a;
+        let r = a + (self.r0n - a) * c + self.es0 * a * s;
+        let f = 1.0 - a / self.r0n * (1.0 - c);
+        let g = t - (de - s) / self.n;
+        let fd = -(mu * a).sqrt() / (r * self.r0n) * s;
+        let gd = 1.0 - a / r * (1.0 - c);
+        let mut out = [0.0; 6];
+        for i in 0..3 {
+            out[i] = f * self.r0[i] + g * self.v0[i];
+            out[3 + i] = fd * self.r0[i] + gd * self.v0[i];
+        }
+        out
+    }
+}
+
+fn y0() -> [f64; 6] {
+    [R0[0], R0[1], R0[2], V0[0], V0[1], V0[2]]
+}
+
+#[test]
+fn analytic_reference_reproduces_initial_state() {
+    let orb = KeplerOrbit::new(R0, V0, MU);
+    let s = orb.state(0.0, MU);
+    let dr = dist(&s[..3], &R0);
+    let dv = dist(&s[3..], &V0);
+    // One period later the analytic state must return to the start (checks dE and f, g).
+    let period = 2.0 * std::f64::consts::PI / orb.n;
+    let p = orb.state(period, MU);
+    let dp = dist(&p[..3], &R0);
+    // Energy and angular momentum of the analytic state after 8 h.
+    let s8 = orb.state(EIGHT_HOURS, MU);
+    let en = |y: &[f64; 6]| {
+        0.5 * dot([y[3], y[4], y[5]], [y[3], y[4], y[5]])
+            - MU / dot([y[0], y[1], y[2]], [y[0], y[1], y[2]]).sqrt()
+    };
+    let hm = |y: &[f64; 6]| cross([y[0], y[1], y[2]], [y[3], y[4], y[5]]);
+    let de = (en(&s8) / en(&s) - 1.0).abs();
+    let dh = dist(&hm(&s8), &hm(&s)) / dot(hm(&s), hm(&s)).sqrt();
+    println!(
+        "Kepler reference: t=0 |dr| = {dr:.3e} m, |dv| = {dv:.3e} m/s; after one period ({period:.4} s) |dr| = {dp:.3e} m; 8 h: rel. energy {de:.2e}, rel. ang. momentum {dh:.2e}; a = {:.3} m, e = {:.6}",
+        orb.a,
+        orb.e()
+    );
+    assert!(dr < 1e-8 && dv < 1e-11 && dp < 1e-7 && de < 1e-14 && dh < 1e-14);
+}
+
+fn rk4_error(h: f64, t_end: f64) -> f64 {
+    let mut sys = Kepler { mu: MU, calls: 0 };
+    let n = (t_end / h).round() as usize;
+    let mut y = y0();
+    for k in 0..n {
+        y = rk4_step(&mut sys, k as f64 * h, &y, h);
+    }
+    assert_eq!(
+        sys.calls,
+        4 * n as u64,
+        "RK4 must use exactly 4 evaluations per step"
+    );
+    let exact = KeplerOrbit::new(R0, V0, MU).state(n as f64 * h, MU);
+    dist(&y[..3], &exact[..3])
+}
+
+#[test]
+fn rk4_is_fourth_order_on_kepler_orbit() {
+    let t_end = 5520.0; // about one orbit, a multiple of every step below
+    let e20 = rk4_error(20.0, t_end);
+    let e10 = rk4_error(10.0, t_end);
+    let e5 = rk4_error(5.0, t_end);
+    let (r1, r2) = (e20 / e10, e10 / e5);
+    println!("RK4 Kepler position error after {t_end} s: h=20: {e20:.4e} m, h=10: {e10:.4e} m, h=5: {e5:.4e} m; ratios {r1:.3}, {r2:.3} (4th order: 16)");
+    assert!(
+        (r1 - 16.0).abs() < 1.5 && (r2 - 16.0).abs() < 0.8,
+        "ratios {r1} {r2}"
+    );
+    // The JEOD step over 8 h.
+    let e_jeod = rk4_error(0.03125, EIGHT_HOURS);
+    println!("RK4 h = 0.03125 s over 8 h: position error {e_jeod:.4e} m");
+    assert!(e_jeod < 1e-4);
+}
+
+fn settings(rtol: f64) -> Dop853Settings<6> {
+    Dop853Settings {
+        rtol,
+        atol: 1e-12,
+        h_init: 0.0,
+        h_max: 0.0,
+        max_steps: 100_000,
+        atol_vec: None,
+    }
+}
+
+#[test]
+fn dop853_kepler_eight_hours_with_dense_output() {
+    let orb = KeplerOrbit::new(R0, V0, MU);
+    let outputs: Vec<f64> = (0..=480).map(|k| k as f64 * 60.0).collect();
+    for rtol in [1e-10, 1e-12, 1e-13, 1e-14, 1e-15] {
+        let mut sys = Kepler { mu: MU, calls: 0 };
+        let mut max_err: f64 = 0.0;
+        let mut max_verr: f64 = 0.0;
+        let mut n_out = 0;
+        let stats = dop853_integrate(
+            &mut sys,
+            0.0,
+            &y0(),
+            EIGHT_HOURS,
+            &outputs,
+            &settings(rtol),
+            &mut |t, y| {
+                let ex = orb.state(t, MU);
+                max_err = max_err.max(dist(&y[..3], &ex[..3]));
+                max_verr = max_verr.max(dist(&y[3..], &ex[3..]));
+                assert_eq!(t, outputs[n_out]);
+                n_out += 1;
+            },
+        )
+        .unwrap();
+        let ex = orb.state(EIGHT_HOURS, MU);
+        let end_err = dist(&stats.y_end[..3], &ex[..3]);
+        println!(
+            "DOP853 rtol {rtol:e}: end position error {end_err:.3e} m, max over 481 dense outputs {max_err:.3e} m / {max_verr:.3e} m/s; steps {}, rejected {}, evaluations {}",
+            stats.steps, stats.rejected, stats.evaluations
+        );
+        assert_eq!(n_out, outputs.len());
+        assert_eq!(
+            stats.evaluations, sys.calls,
+            "evaluation count must be exact"
+        );
+        assert_eq!(stats.t_end, EIGHT_HOURS);
+        // Hairer's error norm scales rtol by |r| = 6.8e6 m, and along-track errors grow
+        // secularly over the 5.2 orbits; scipy's independent DOP853 gives 5.1e-6 m at
+        // rtol 1e-13 and 5.2e-7 m at 1e-14 on this problem (atol 1e-12).
+        if rtol == 1e-13 {
+            assert!(
+                end_err < 1e-5 && max_err < 1e-5,
+                "rtol 1e-13: {end_err} {max_err}"
+            );
+        }
+        // Below rtol ~1e-14 the f64 round-off of the stage sums (coefficients up to 43)
+        // sets a floor of a few 1e-7 m over 8 h.
+        if rtol <= 1e-14 {
+            assert!(
+                end_err < 1e-6 && max_err < 1e-6,
+                "rtol {rtol:e}: {end_err} {max_err}"
+            );
+        }
+        if rtol == 1e-10 {
+            assert!(max_err < 1e-2, "rtol 1e-10: {max_err}");
+        }
+    }
+}
+
+#[test]
+fn dense_output_agrees_with_stepping_to_output_times() {
+    let outputs: Vec<f64> = (0..=480).map(|k| k as f64 * 60.0).collect();
+    let orb = KeplerOrbit::new(R0, V0, MU);
+    // (a) Local: inside every step of a dense run, the interpolant vs a fresh integration from
+    // the step's start state stepping exactly to the output time. (The interpolation error is
+    // O(h^8): 4e-7 m for the 80-s steps of rtol 1e-13, 5e-8 m for the 62-s steps of 1e-14.)
+    let s = settings(1e-14);
+    let mut sys = Kepler { mu: MU, calls: 0 };
+    let mut st = Dop853::new(&mut sys, 0.0, &y0(), EIGHT_HOURS, &s).unwrap();
+    let mut next = 1;
+    let mut max_local: f64 = 0.0;
+    while st.t() < EIGHT_HOURS {
+        let (t_a, y_a) = (st.t(), *st.y());
+        st.step(&mut sys, EIGHT_HOURS).unwrap();
+        while next < outputs.len() && outputs[next] <= st.t() {
+            let to = outputs[next];
+            let yd = st.dense_at(&mut sys, to).unwrap();
+            if to > t_a && to < st.t() {
+                let mut sub = Kepler { mu: MU, calls: 0 };
+                let r = dop853_integrate(&mut sub, t_a, &y_a, to, &[], &s, &mut |_, _| {}).unwrap();
+                max_local = max_local.max(dist(&yd[..3], &r.y_end[..3]));
+            }
+            next += 1;
+        }
+    }
+    println!("dense output vs stepping from each step's start to the output time (rtol 1e-14): max |dr| = {max_local:.3e} m");
+    assert!(max_local < 1e-7, "{max_local}");
+
+    // (b) Global: a dense run and a run whose steps are cut to land on every output time.
+    for rtol in [1e-13, 1e-14] {
+        let s = settings(rtol);
+        let mut sys = Kepler { mu: MU, calls: 0 };
+        let mut dense = Vec::new();
+        let st_dense = dop853_integrate(
+            &mut sys,
+            0.0,
+            &y0(),
+            EIGHT_HOURS,
+            &outputs,
+            &s,
+            &mut |_, y| dense.push(*y),
+        )
+        .unwrap();
+        let mut sys2 = Kepler { mu: MU, calls: 0 };
+        let mut st = Dop853::new(&mut sys2, 0.0, &y0(), EIGHT_HOURS, &s).unwrap();
+        let (mut max_d, mut err_dense, mut err_step): (f64, f64, f64) = (0.0, 0.0, 0.0);
+        for (k, &t) in outputs.iter().enumerate().skip(1) {
+            st.advance_to(&mut sys2, t).unwrap();
+            assert_eq!(st.t(), t);
+            let ex = orb.state(t, MU);
+            max_d = max_d.max(dist(&st.y()[..3], &dense[k][..3]));
+            err_dense = err_dense.max(dist(&dense[k][..3], &ex[..3]));
+            err_step = err_step.max(dist(&st.y()[..3], &ex[..3]));
+        }
+        let stepped = st.stats();
+        println!(
+            "rtol {rtol:e}: dense run vs run stepping to the 480 output times: max |dr| = {max_d:.3e} m (errors vs Kepler: dense {err_dense:.3e} m, stepped {err_step:.3e} m); dense run {} steps / {} evaluations, stepped run {} steps / {} evaluations",
+            st_dense.steps, st_dense.evaluations, stepped.steps, stepped.evaluations
+        );
+        assert_eq!(stepped.evaluations, sys2.calls);
+        assert!(
+            stepped.steps > st_dense.steps,
+            "stepping to outputs must need more steps"
+        );
+        // The two runs take different steps; they differ by their global errors.
+        let bound = if rtol == 1e-13 { 1e-5 } else { 1e-6 };
+        assert!(
+            max_d < bound && err_dense < bound && err_step < bound,
+            "{max_d} {err_dense} {err_step}"
+        );
+    }
+}
+
+#[test]
+fn dense_output_is_seventh_order_inside_a_step() {
+    // One long step (h fixed by h_init = h_max, loose tolerance so it is accepted), dense
+    // output at mid-step against the analytic solution for two step sizes.
+    let orb = KeplerOrbit::new(R0, V0, MU);
+    let mut errs = Vec::new();
+    for h in [400.0, 200.0] {
+        let s = Dop853Settings {
+            rtol: 1.0,
+            atol: 1e6,
+            h_init: h,
+            h_max: h,
+            max_steps: 10,
+            atol_vec: None,
+        };
+        let mut sys = Kepler { mu: MU, calls: 0 };
+        let mut st = Dop853::new(&mut sys, 0.0, &y0(), h, &s).unwrap();
+        st.step(&mut sys, h).unwrap();
+        assert_eq!(st.stats().steps, 1);
+        // The error of the mid-step interpolant minus that of the step end's 8th-order
+        // solution is dominated by the interpolation error (order 7 -> local h^8).
+        let ym = st.dense_at(&mut sys, 0.37 * h).unwrap();
+        let e = dist(&ym[..3], &orb.state(0.37 * h, MU)[..3]);
+        errs.push(e);
+    }
+    let ratio = errs[0] / errs[1];
+    println!("dense output mid-step error: h=400 s {:.3e} m, h=200 s {:.3e} m, ratio {ratio:.1} (local order 8: 256)", errs[0], errs[1]);
+    assert!(ratio > 128.0, "dense output order too low: ratio {ratio}");
+}
+
+#[test]
+fn backward_integration_returns_to_start() {
+    let s = settings(1e-13);
+    let mut sys = Kepler { mu: MU, calls: 0 };
+    let fwd = dop853_integrate(&mut sys, 0.0, &y0(), 6000.0, &[], &s, &mut |_, _| {}).unwrap();
+    let back = dop853_integrate(
+        &mut sys,
+        6000.0,
+        &fwd.y_end,
+        0.0,
+        &[3000.0, 0.0],
+        &s,
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let d = dist(&back.y_end[..3], &R0);
+    println!("forward 6000 s then backward: |dr| = {d:.3e} m");
+    assert!(d < 1e-6);
+}
+
+#[test]
+fn errors_are_reported() {
+    let mut sys = Kepler { mu: MU, calls: 0 };
+    let mut s = settings(1e-13);
+    s.max_steps = 5;
+    let e =
+        dop853_integrate(&mut sys, 0.0, &y0(), EIGHT_HOURS, &[], &s, &mut |_, _| {}).unwrap_err();
+    println!("{e}");
+    assert!(matches!(
+        e,
+        DynamicsError::TooManySteps { max_steps: 5, .. }
+    ));
+
+    let e = dop853_integrate(
+        &mut sys,
+        0.0,
+        &y0(),
+        100.0,
+        &[50.0, 10.0],
+        &settings(1e-10),
+        &mut |_, _| {},
+    )
+    .unwrap_err();
+    println!("{e}");
+    assert!(matches!(e, DynamicsError::InvalidInput(_)));
+    let e = dop853_integrate(
+        &mut sys,
+        0.0,
+        &y0(),
+        100.0,
+        &[150.0],
+        &settings(1e-10),
+        &mut |_, _| {},
+    )
+    .unwrap_err();
+    assert!(matches!(e, DynamicsError::InvalidInput(_)));
+
+    // Blow-up y' = y^2, y(0) = 1 at t = 1.
+    let mut blow = |_t: f64, y: &[f64; 1]| [y[0] * y[0]];
+    let s1 = Dop853Settings::<1> {
+        rtol: 1e-10,
+        atol: 1e-10,
+        ..Default::default()
+    };
+    let e = dop853_integrate(&mut blow, 0.0, &[1.0], 2.0, &[], &s1, &mut |_, _| {}).unwrap_err();
+    println!("{e}");
+    assert!(matches!(
+        e,
+        DynamicsError::StepSizeUnderflow { .. }
+            | DynamicsError::NonFiniteState { .. }
+            | DynamicsError::TooManySteps { .. }
+    ));
+
+    let mut nan = |t: f64, _y: &[f64; 1]| [if t > 0.5 { f64::NAN } else { 1.0 }];
+    let e = dop853_integrate(&mut nan, 0.0, &[1.0], 2.0, &[], &s1, &mut |_, _| {}).unwrap_err();
+    println!("{e}");
+    assert!(matches!(e, DynamicsError::NonFiniteState { index: 0, .. }));
+}
+
+#[test]
+fn per_component_atol_is_used() {
+    // Exponential decay; with a huge atol on the component the error control ignores it.
+    let mut f = |_t: f64, y: &[f64; 2]| [-y[0], -y[1]];
+    let tight = Dop853Settings::<2> {
+        rtol: 1e-12,
+        atol: 1e-14,
+        ..Default::default()
+    };
+    let loose = Dop853Settings::<2> {
+        atol_vec: Some([1e-14, 1e3]),
+        ..tight
+    };
+    let loose_all = Dop853Settings::<2> {
+        rtol: 1e-3,
+        atol: 1e3,
+        ..tight
+    };
+    let a = dop853_integrate(&mut f, 0.0, &[1.0, 1.0], 10.0, &[], &tight, &mut |_, _| {}).unwrap();
+    let b = dop853_integrate(&mut f, 0.0, &[1.0, 1.0], 10.0, &[], &loose, &mut |_, _| {}).unwrap();
+    let c = dop853_integrate(
+        &mut f,
+        0.0,
+        &[1.0, 0.0],
+        10.0,
+        &[],
+        &loose_all,
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let exact = (-10.0f64).exp();
+    let err_b = (b.y_end[0] - exact).abs() / exact;
+    println!("exp decay: steps tight {} / component-1 loosened {} / all loose {}; rel error comp 0 with atol_vec {err_b:.2e}", a.steps, b.steps, c.steps);
+    assert!(err_b < 1e-10);
+    // The loosened component does not drive the step size: same steps as a 1-D problem.
+    let mut g = |_t: f64, y: &[f64; 1]| [-y[0]];
+    let one = Dop853Settings::<1> {
+        rtol: 1e-12,
+        atol: 1e-14,
+        ..Default::default()
+    };
+    let d = dop853_integrate(&mut g, 0.0, &[1.0], 10.0, &[], &one, &mut |_, _| {}).unwrap();
+    assert!(b.steps <= d.steps + 1, "{} vs {}", b.steps, d.steps);
+    assert!(c.steps < a.steps);
+}
