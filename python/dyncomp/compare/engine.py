@@ -1,0 +1,311 @@
+"""The comparison engine: two federate logs + a criteria set -> :class:`ComparisonResult`.
+
+Verdict rules (docs/comparison.md):
+
+* a pass criterion is PASS when the maximum difference over all common times is ≤ its
+  tolerance, FAIL otherwise;
+* a pass criterion that cannot be evaluated (column missing in A or B, no common times, ...)
+  is NOT_COMPARABLE: the comparison is then INCOMPLETE — it has not passed (exit code 1);
+* "info" criteria (the paper's "also compare" items) are reported (status INFO, or
+  NOT_COMPARABLE with the reason) and never affect the verdict;
+* status: FAIL if any pass criterion fails, else INCOMPLETE if any is not comparable, else
+  PASS. ``exit_code()``: 0 for PASS, 1 otherwise.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from dyncomp import DyncompInputError
+from dyncomp.compare.align import align
+from dyncomp.compare.criteria import (
+    UNITS,
+    CriteriaSet,
+    Criterion,
+    canonical_scenario,
+    criteria_for_scenario,
+    get_criteria_set,
+)
+from dyncomp.compare.metrics import META_METRICS, METRICS, NotComparable
+from dyncomp.logio import FederateLog
+
+PASS, FAIL, NOT_COMPARABLE, INFO = "PASS", "FAIL", "NOT_COMPARABLE", "INFO"
+
+
+@dataclass
+class CriterionResult:
+    """One criterion evaluated; values in SI (``*_si``) and in the criterion's unit."""
+
+    criterion: Criterion
+    status: str
+    value_si: float | None = None
+    t_of_max_s: float | None = None
+    reason: str = ""
+    details: dict[str, Any] = field(default_factory=dict)
+    times_s: np.ndarray = field(default_factory=lambda: np.empty(0))
+    series_si: np.ndarray = field(default_factory=lambda: np.empty(0))
+
+    @property
+    def id(self) -> str:
+        return self.criterion.id
+
+    @property
+    def description(self) -> str:
+        return self.criterion.description
+
+    @property
+    def unit(self) -> str:
+        return self.criterion.unit
+
+    @property
+    def tolerance(self) -> float | None:
+        return self.criterion.tolerance
+
+    @property
+    def value(self) -> float | None:
+        """Maximum difference in the criterion's unit."""
+        return None if self.value_si is None else self.value_si / UNITS[self.unit]
+
+    @property
+    def series(self) -> np.ndarray:
+        """Difference time series in the criterion's unit."""
+        return self.series_si / UNITS[self.unit]
+
+    @property
+    def margin(self) -> float | None:
+        """tolerance / value (> 1 passes; inf for a zero difference)."""
+        if self.tolerance is None or self.value is None:
+            return None
+        return math.inf if self.value == 0 else self.tolerance / self.value
+
+    def to_dict(self, with_series: bool = True) -> dict[str, Any]:
+        c = self.criterion
+        d: dict[str, Any] = {
+            "id": c.id,
+            "description": c.description,
+            "quantity": c.quantity,
+            "kind": c.kind,
+            "unit": c.unit,
+            "tolerance": c.tolerance,
+            "status": self.status,
+            "value": self.value,
+            "t_of_max_s": self.t_of_max_s,
+            "margin": _finite_or_str(self.margin),
+            "reason": self.reason,
+            "details": _jsonable(self.details),
+        }
+        if with_series:
+            d["times_s"] = self.times_s.tolist()
+            d["series"] = [None if not np.isfinite(v) else float(v) for v in self.series]
+        return d
+
+
+def _finite_or_str(x):
+    if x is None:
+        return None
+    return x if math.isfinite(x) else ("inf" if x > 0 else "-inf")
+
+
+def _jsonable(x):
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return [_jsonable(v) for v in x.tolist()]
+    if isinstance(x, (np.floating, float)):
+        return _finite_or_str(float(x))
+    if isinstance(x, np.integer):
+        return int(x)
+    return x
+
+
+@dataclass
+class ComparisonResult:
+    scenario: str
+    criteria_set: str
+    title: str
+    label_a: str
+    label_b: str
+    alignment: dict[str, Any]
+    results: list[CriterionResult]
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def pass_results(self) -> list[CriterionResult]:
+        return [r for r in self.results if r.criterion.kind == "pass"]
+
+    @property
+    def failed(self) -> bool:
+        return any(r.status == FAIL for r in self.pass_results)
+
+    @property
+    def complete(self) -> bool:
+        return all(r.status != NOT_COMPARABLE for r in self.pass_results)
+
+    @property
+    def passed(self) -> bool:
+        return bool(self.pass_results) and not self.failed and self.complete
+
+    @property
+    def status(self) -> str:
+        if self.failed:
+            return "FAIL"
+        if not self.complete or not self.pass_results:
+            return "INCOMPLETE"
+        return "PASS"
+
+    def exit_code(self) -> int:
+        """0: every pass criterion passed; 1: one failed or could not be evaluated."""
+        return 0 if self.passed else 1
+
+    def summary_line(self) -> str:
+        n = len(self.pass_results)
+        k = sum(r.status == PASS for r in self.pass_results)
+        nc = [r.id for r in self.pass_results if r.status == NOT_COMPARABLE]
+        fl = [r.id for r in self.pass_results if r.status == FAIL]
+        s = f"{self.status}: {self.scenario} [{self.criteria_set}] {k}/{n} pass criteria passed"
+        if fl:
+            s += f"; FAILED: {', '.join(fl)}"
+        if nc:
+            s += f"; INCOMPLETE, not comparable: {', '.join(nc)}"
+        return s
+
+    def to_dict(self, with_series: bool = True) -> dict[str, Any]:
+        return {
+            "scenario": self.scenario,
+            "criteria_set": self.criteria_set,
+            "title": self.title,
+            "a": self.label_a,
+            "b": self.label_b,
+            "status": self.status,
+            "passed": self.passed,
+            "exit_code": self.exit_code(),
+            "alignment": _jsonable(self.alignment),
+            "notes": list(self.notes),
+            "criteria": [r.to_dict(with_series) for r in self.results],
+        }
+
+
+def _unset(log: FederateLog) -> set[str]:
+    imp = log.meta.get("import") or {}
+    return set((imp.get("unset_at_t0") or {}).get("columns", []))
+
+
+def _blank_unset(cols: dict[str, np.ndarray], log: FederateLog) -> int:
+    """NaN the cells a log flags as not computed (JEOD's t = 0 derivatives); count rows."""
+    imp = log.meta.get("import") or {}
+    u = imp.get("unset_at_t0") or {}
+    names = [c for c in u.get("columns", []) if c in cols]
+    if not names:
+        return 0
+    rows = np.abs(cols["t_s"] - float(u.get("time_s", 0.0))) <= 1e-9
+    for c in names:
+        cols[c] = cols[c].astype(float).copy()
+        cols[c][rows] = np.nan
+    return int(rows.sum())
+
+
+def _resolve(a: FederateLog, b: FederateLog, criteria: str) -> tuple[CriteriaSet, str, list]:
+    sa, sb = a.meta.get("scenario"), b.meta.get("scenario")
+    notes = []
+    if criteria.strip().upper() == "AUTO":
+        if not sa or not sb:
+            raise DyncompInputError(
+                f"{a.source if not sa else b.source}: metadata key 'scenario' missing; "
+                "cannot choose criteria automatically (use --criteria TCn)"
+            )
+        if canonical_scenario(sa) != canonical_scenario(sb):
+            raise DyncompInputError(
+                f"{a.source} names scenario {sa!r} but {b.source} names {sb!r}: logs of "
+                "different scenarios; pass --criteria TCn to compare them anyway"
+            )
+        return criteria_for_scenario(sa), sa, notes
+    cs = get_criteria_set(criteria)
+    if sa != sb:
+        notes.append(f"logs name different scenarios ({sa} vs {sb}); criteria {cs.id} forced")
+    sc = sa or sb or "?"
+    if canonical_scenario(sc) not in {s.upper() for s in cs.scenarios}:
+        notes.append(f"scenario {sc} is not one {cs.id} lists ({', '.join(cs.scenarios)})")
+    return cs, sc, notes
+
+
+def compare_logs(a: FederateLog, b: FederateLog, criteria: str = "AUTO") -> ComparisonResult:
+    """Compare log A with log B under a criteria set ("AUTO", "TC2", ..., "FULL")."""
+    cs, scenario, notes = _resolve(a, b, criteria)
+    ca, cb, info = align(a, b, _unset(a), _unset(b))
+    if info.get("method") == "interpolated":
+        notes.append(
+            f"ALIGNMENT: no common log times; {info['interpolated']} interpolated onto the other "
+            f"log's times ({info['n_common']} rows)"
+        )
+    results = []
+    if ca is not None:
+        na, nb = _blank_unset(ca, a), _blank_unset(cb, b)
+        if na or nb:
+            notes.append("cells flagged unset at t = 0 (JEOD derivatives) excluded")
+    for crit in cs.for_scenario(scenario):
+        results.append(_evaluate(crit, ca, cb, a, b, info))
+    return ComparisonResult(
+        scenario=scenario,
+        criteria_set=cs.id,
+        title=cs.title,
+        label_a=a.label,
+        label_b=b.label,
+        alignment=info,
+        results=results,
+        notes=notes,
+    )
+
+
+def _evaluate(crit, ca, cb, a: FederateLog, b: FederateLog, info) -> CriterionResult:
+    tol = crit.tolerance_si
+    if crit.quantity in META_METRICS:
+        try:
+            value, det = META_METRICS[crit.quantity](a.meta, b.meta)
+        except NotComparable as e:
+            return CriterionResult(crit, NOT_COMPARABLE, reason=str(e))
+        return CriterionResult(crit, _status(crit, value, tol), value_si=value, details=det)
+    fn = METRICS.get(crit.quantity)
+    if fn is None:
+        return CriterionResult(
+            crit, NOT_COMPARABLE, reason=f"quantity {crit.quantity!r} unknown to the engine"
+        )
+    if ca is None:
+        return CriterionResult(crit, NOT_COMPARABLE, reason=info.get("reason", "no common times"))
+    try:
+        series, det = fn(ca, cb, a.meta, b.meta)
+    except NotComparable as e:
+        return CriterionResult(crit, NOT_COMPARABLE, reason=str(e))
+    t = ca["t_s"]
+    valid = np.isfinite(series)
+    if not valid.any():
+        return CriterionResult(
+            crit, NOT_COMPARABLE, reason="no common row with data in both logs", details=det
+        )
+    if not valid.all():
+        det["rows_without_data"] = int((~valid).sum())
+    k = int(np.nanargmax(series))
+    value = float(series[k])
+    if info.get("method") == "interpolated":
+        det["interpolated"] = info["interpolated"]
+    return CriterionResult(
+        crit,
+        _status(crit, value, tol),
+        value_si=value,
+        t_of_max_s=float(t[k]),
+        details=det,
+        times_s=t.copy(),
+        series_si=np.asarray(series, dtype=float),
+    )
+
+
+def _status(crit: Criterion, value: float, tol: float | None) -> str:
+    if crit.kind == "info":
+        return INFO
+    assert tol is not None
+    return PASS if value <= tol else FAIL

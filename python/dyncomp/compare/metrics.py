@@ -1,0 +1,274 @@
+"""Named metrics: difference time series between two aligned logs (SI units).
+
+Each metric takes the aligned column dicts of A and B (same times) and the two metadata
+dicts and returns ``(series, details)`` — one non-negative difference per common time and a
+dict of per-component extremes and notes — or raises :class:`NotComparable` with the reason.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from dyncomp.compare.rotations import (
+    AXIS_NAMES,
+    SEQUENCE_AXES,
+    SHORT_SEQUENCES,
+    lvlh_matrix,
+    mat_to_euler,
+    quat_to_mat,
+    rotation_angle,
+    wrap_pi,
+)
+from dyncomp.logio import mat_columns, vec_columns
+
+
+class NotComparable(Exception):
+    """The criterion cannot be evaluated (the message is the reason)."""
+
+
+Cols = dict[str, np.ndarray]
+
+
+def _vec(c: Cols, stem: str, unit: str) -> np.ndarray | None:
+    names = vec_columns(stem, unit)
+    if all(n in c for n in names):
+        return np.column_stack([c[n] for n in names])
+    return None
+
+
+def _mat(c: Cols, stem: str) -> np.ndarray | None:
+    names = mat_columns(stem)
+    if all(n in c for n in names):
+        return np.stack([c[n] for n in names], axis=1).reshape(-1, 3, 3)
+    return None
+
+
+def _missing(which: str, what: str) -> NotComparable:
+    return NotComparable(f"column missing in {which}: {what}")
+
+
+def _need_vec(ca: Cols, cb: Cols, stem: str, unit: str):
+    va, vb = _vec(ca, stem, unit), _vec(cb, stem, unit)
+    names = "/".join(vec_columns(stem, unit))
+    if va is None and vb is None:
+        raise _missing("A and B", names)
+    if va is None:
+        raise _missing("A", names)
+    if vb is None:
+        raise _missing("B", names)
+    return va, vb
+
+
+def vector_metric(stem: str, unit: str) -> Callable:
+    def f(ca, cb, ma, mb):
+        va, vb = _need_vec(ca, cb, stem, unit)
+        d = va - vb
+        per = {f"max_abs_{ax}": float(np.nanmax(np.abs(d[:, j]))) for j, ax in enumerate("xyz")}
+        return np.linalg.norm(d, axis=1), {"norm_of": stem, **per}
+
+    return f
+
+
+def _ecef(c: Cols) -> tuple[np.ndarray | None, str | None]:
+    r = _vec(c, "r_ecef", "m")
+    if r is not None:
+        return r, None
+    T = _mat(c, "T_j2000_to_ecef")
+    rj = _vec(c, "r_j2000", "m")
+    if T is not None and rj is not None:
+        return np.einsum("nij,nj->ni", T, rj), "derived r_ecef = T_j2000_to_ecef r_j2000"
+    return None, None
+
+
+def pos_ecef(ca, cb, ma, mb):
+    ra, na = _ecef(ca)
+    rb, nb = _ecef(cb)
+    if ra is None:
+        raise _missing("A", "r_ecef_*_m (or T_j2000_to_ecef_* with r_j2000_*_m)")
+    if rb is None:
+        raise _missing("B", "r_ecef_*_m (or T_j2000_to_ecef_* with r_j2000_*_m)")
+    notes = [f"{w}: {n}" for w, n in (("A", na), ("B", nb)) if n]
+    return np.linalg.norm(ra - rb, axis=1), {"notes": notes}
+
+
+def scalar_metric(col: str) -> Callable:
+    def f(ca, cb, ma, mb):
+        if col not in ca:
+            raise _missing("A" if col in cb else "A and B", col)
+        if col not in cb:
+            raise _missing("B", col)
+        return np.abs(ca[col] - cb[col]), {}
+
+    return f
+
+
+def _sma(c: Cols, meta: dict) -> tuple[np.ndarray | None, str | None]:
+    if "sma_m" in c:
+        return c["sma_m"], None
+    r, v = _vec(c, "r_j2000", "m"), _vec(c, "v_j2000", "mps")
+    mu = meta.get("constants", {}).get("mu_earth_m3ps2")
+    if r is None or v is None or mu is None:
+        return None, None
+    rn = np.linalg.norm(r, axis=1)
+    energy = 0.5 * np.sum(v * v, axis=1) - mu / rn
+    return -mu / (2.0 * energy), f"derived sma = -mu/(2E) from r, v with mu = {mu!r}"
+
+
+def sma(ca, cb, ma, mb):
+    a, na = _sma(ca, ma)
+    b, nb = _sma(cb, mb)
+    if a is None:
+        raise _missing("A", "sma_m (or r_j2000, v_j2000 and constants.mu_earth_m3ps2)")
+    if b is None:
+        raise _missing("B", "sma_m (or r_j2000, v_j2000 and constants.mu_earth_m3ps2)")
+    notes = [f"{w}: {n}" for w, n in (("A", na), ("B", nb)) if n]
+    return np.abs(a - b), {"notes": notes}
+
+
+def rnp_elements(ca, cb, ma, mb):
+    series = []
+    det: dict = {}
+    used = []
+    for stem in ("P", "N", "R", "T_j2000_to_ecef"):
+        A, B = _mat(ca, stem), _mat(cb, stem)
+        if stem == "T_j2000_to_ecef":
+            pa, na_, ra = _mat(ca, "P"), _mat(ca, "N"), _mat(ca, "R")
+            pb, nb_, rb = _mat(cb, "P"), _mat(cb, "N"), _mat(cb, "R")
+            if A is None and all(x is not None for x in (pa, na_, ra)):
+                A = ra @ na_ @ pa
+                det["notes_A"] = "T derived as R N P"
+            if B is None and all(x is not None for x in (pb, nb_, rb)):
+                B = rb @ nb_ @ pb
+                det["notes_B"] = "T derived as R N P"
+        if A is None or B is None:
+            det[f"{stem}"] = "not in " + ("A" if A is None else "B")
+            continue
+        d = np.abs(A - B).reshape(len(A), 9)
+        series.append(d.max(axis=1))
+        k = np.unravel_index(int(np.nanargmax(d)), d.shape)
+        det[f"max_{stem}"] = float(d[k])
+        det[f"max_{stem}_element"] = f"{stem}_{k[1] // 3}{k[1] % 3}"
+        used.append(stem)
+    if not series:
+        raise NotComparable("column missing: no P, N, R or T_j2000_to_ecef matrix in both A and B")
+    det["matrices"] = used
+    return np.max(np.column_stack(series), axis=1), det
+
+
+def _attitude(c: Cols) -> np.ndarray | None:
+    T = _mat(c, "T_j2000_body")
+    if T is not None:
+        return T
+    names = ["q_j2000_body_s", "q_j2000_body_x", "q_j2000_body_y", "q_j2000_body_z"]
+    if all(n in c for n in names):
+        q = np.column_stack([c[n] for n in names])
+        return quat_to_mat(q / np.linalg.norm(q, axis=1)[:, None])
+    return None
+
+
+def _need_att(ca, cb):
+    Ta, Tb = _attitude(ca), _attitude(cb)
+    what = "T_j2000_body_* or q_j2000_body_*"
+    if Ta is None:
+        raise _missing("A" if Tb is not None else "A and B", what)
+    if Tb is None:
+        raise _missing("B", what)
+    return Ta, Tb
+
+
+def euler_metric(frame: str, short_seq: str) -> Callable:
+    seq = SHORT_SEQUENCES[short_seq]
+
+    def f(ca, cb, ma, mb):
+        Ta, Tb = _need_att(ca, cb)
+        if frame == "lvlh":
+            r_a, r_b = _need_vec(ca, cb, "r_j2000", "m")
+            v_a, v_b = _need_vec(ca, cb, "v_j2000", "mps")
+            La, Lb = lvlh_matrix(r_a, v_a), lvlh_matrix(r_b, v_b)
+            Ta = Ta @ np.swapaxes(La, 1, 2)
+            Tb = Tb @ np.swapaxes(Lb, 1, 2)
+        ea, eb = mat_to_euler(Ta, seq), mat_to_euler(Tb, seq)
+        d = np.abs(wrap_pi(ea - eb))
+        names = [AXIS_NAMES[a] for a in SEQUENCE_AXES[seq]]
+        det = {"sequence": seq, "frame": frame}
+        for j, nm in enumerate(names):
+            det[f"max_{nm}_rad"] = float(np.nanmax(d[:, j]))
+        worst = int(np.nanargmax(np.nanmax(d, axis=0)))
+        det["worst_axis"] = names[worst]
+        det["per_axis_series_rad"] = {nm: d[:, j] for j, nm in enumerate(names)}
+        return d.max(axis=1), det
+
+    return f
+
+
+def rot_angle(ca, cb, ma, mb):
+    Ta, Tb = _need_att(ca, cb)
+    return rotation_angle(Ta, Tb), {}
+
+
+METRICS: dict[str, Callable] = {
+    "pos_j2000": vector_metric("r_j2000", "m"),
+    "vel_j2000": vector_metric("v_j2000", "mps"),
+    "acc_j2000": vector_metric("a_j2000", "mps2"),
+    "pos_ecef": pos_ecef,
+    "sun_pos": vector_metric("r_sun_j2000", "m"),
+    "moon_pos": vector_metric("r_moon_j2000", "m"),
+    "accel_3body": vector_metric("a_grav_3body_j2000", "mps2"),
+    "accel_grav_earth": vector_metric("a_grav_earth_j2000", "mps2"),
+    "f_ext": vector_metric("f_ext_struct", "N"),
+    "f_aero": vector_metric("f_aero_struct", "N"),
+    "rnp_elements": rnp_elements,
+    "sma": sma,
+    "density": scalar_metric("rho_kgpm3"),
+    "temperature": scalar_metric("temp_K"),
+    "altitude": scalar_metric("alt_geodetic_m"),
+    "ecc": scalar_metric("ecc"),
+    "inc": scalar_metric("inc_rad"),
+    "rotation_angle": rot_angle,
+}
+for _frame in ("j2000", "lvlh"):
+    for _s in SHORT_SEQUENCES:
+        METRICS[f"attitude_euler_{_frame}_{_s}_per_axis"] = euler_metric(_frame, _s)
+
+
+def constants_metric(ma: dict, mb: dict) -> tuple[float, dict]:
+    """Largest relative difference of the constants of A and B (keys in both)."""
+    a, b = ma.get("constants") or {}, mb.get("constants") or {}
+    if not a or not b:
+        raise NotComparable("metadata 'constants' missing or empty in " + ("A" if not a else "B"))
+    common = sorted(set(a) & set(b))
+    if not common:
+        raise NotComparable("no constant present in both A and B")
+    rel = {k: abs(a[k] - b[k]) / max(abs(a[k]), abs(b[k]), 1e-300) for k in common}
+    det: dict = {"relative_difference": rel}
+    only = sorted(set(a) ^ set(b))
+    if only:
+        det["not_in_both"] = only
+    worst = max(rel, key=rel.get)
+    det["worst"] = worst
+    return rel[worst], det
+
+
+def constants_unchanged_metric(ma: dict, mb: dict) -> tuple[float, dict]:
+    """Largest relative change start -> end of any constant, over both logs."""
+    worst_v, worst_k = -1.0, None
+    det: dict = {}
+    for which, m in (("A", ma), ("B", mb)):
+        start, end = m.get("constants") or {}, m.get("constants_end")
+        if end is None:
+            raise NotComparable(f"metadata 'constants_end' missing in {which}")
+        common = sorted(set(start) & set(end))
+        if not common:
+            raise NotComparable(f"no constant in both constants and constants_end of {which}")
+        rel = {k: abs(start[k] - end[k]) / max(abs(start[k]), abs(end[k]), 1e-300) for k in common}
+        det[f"relative_change_{which}"] = rel
+        for k, v in rel.items():
+            if v > worst_v:
+                worst_v, worst_k = v, f"{which}.{k}"
+    det["worst"] = worst_k
+    return worst_v, det
+
+
+META_METRICS = {"constants": constants_metric, "constants_unchanged": constants_unchanged_metric}

@@ -1,0 +1,320 @@
+"""JEOD / Trick ASCII logs of SIM_dyncomp -> federate logs (LOG_SCHEMA.md).
+
+Three kinds (shared/reference/jeod/COLUMNS.md):
+
+* ``state`` (``*_log_state_ASCII.csv``): composite-body state, J2000; quaternion and
+  T_parent_this are already the schema's conventions (left-transformation, scalar first;
+  v_body = T v_inertial).
+* ``earth_rnp`` (``*_log_Earth_RNP_ascii.csv``): JEOD stores P, N, R **transposed**; they
+  are transposed back. ``Tpfix`` (J2000 -> Earth-fixed) is conventional already.
+  ``eq_equi`` is in seconds of time and becomes radians (x 2π / 86400).
+* ``aero`` (``*_log_aero.csv``): drag force/torque (structural frame) and density.
+
+Every conversion is recorded in ``meta["import"]["conversions"]``.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+
+from dyncomp import DyncompInputError
+from dyncomp.logio import SCHEMA_VERSION, FederateLog, mat_columns, validate_log, vec_columns
+
+JEOD_FEDERATE = "jeod"
+JEOD_VERSION = "5.x (as built, GGM05C)"
+JEOD_EPOCH_UTC = "2007-11-20T00:00:00Z"  # SCENARIOS.md sec. 2
+JEOD_TAI_MINUS_UTC_S = 32.0  # SCENARIOS.md sec. 2 (override value)
+JEOD_UT1_MINUS_UTC_S = -0.469  # SCENARIOS.md sec. 2: UT1 = TAI - 32.469 s
+JEOD_EULER_SEQUENCES = {"lvlh": "pitch_yaw_roll", "j2000": "roll_pitch_yaw"}  # sec. 11
+# SCENARIOS.md sec. 4 (JEOD data files, GGM05C as built); these are the documented values of
+# the build, not numbers read from the imported file.
+JEOD_CONSTANTS = {
+    "mu_earth_m3ps2": 3.986004415e14,
+    "r_ref_gravity_m": 6378136.3,
+    "r_eq_earth_m": 6378137.0,
+    "flattening_inv_earth": 298.257223563,
+    "omega_earth_radps": 7.292115146706388e-5,
+    "mu_sun_m3ps2": 1.32712440e20,
+    "mu_moon_m3ps2": 4.902801076e12,
+}
+
+#: seconds of time -> radians (24 h of time = 2π)
+SEC_OF_TIME_TO_RAD = 2.0 * math.pi / 86400.0
+
+_STATE_MAP = {
+    "t": "t_s",
+    **dict(zip(("r_x", "r_y", "r_z"), vec_columns("r_j2000", "m"), strict=True)),
+    **dict(zip(("v_x", "v_y", "v_z"), vec_columns("v_j2000", "mps"), strict=True)),
+    "q_s": "q_j2000_body_s",
+    "q_x": "q_j2000_body_x",
+    "q_y": "q_j2000_body_y",
+    "q_z": "q_j2000_body_z",
+    **{f"T{i}{j}": f"T_j2000_body_{i}{j}" for i in range(3) for j in range(3)},
+    **dict(zip(("w_x", "w_y", "w_z"), vec_columns("w_body", "radps"), strict=True)),
+    **dict(zip(("a_x", "a_y", "a_z"), vec_columns("a_j2000", "mps2"), strict=True)),
+    **dict(zip(("ng_x", "ng_y", "ng_z"), vec_columns("a_nongrav_j2000", "mps2"), strict=True)),
+    **dict(zip(("ang_x", "ang_y", "ang_z"), vec_columns("wdot_body", "radps2"), strict=True)),
+}
+_AERO_MAP = {
+    "t": "t_s",
+    **dict(zip(("r_x", "r_y", "r_z"), vec_columns("r_j2000", "m"), strict=True)),
+    **dict(zip(("v_x", "v_y", "v_z"), vec_columns("v_j2000", "mps"), strict=True)),
+    **dict(zip(("Faero_x", "Faero_y", "Faero_z"), vec_columns("f_aero_struct", "N"), strict=True)),
+    **dict(
+        zip(("Taero_x", "Taero_y", "Taero_z"), vec_columns("tau_aero_struct", "Nm"), strict=True)
+    ),
+    "rho": "rho_kgpm3",
+}
+_RNP_SCALARS = {
+    "t": "t_s",
+    "nut_lon": "dpsi_rad",
+    "nut_obl": "deps_rad",
+    "eq_equi": "eqeq_rad",
+    "theta_gast": "gast_rad",
+}
+_RNP_HEADER = set(_RNP_SCALARS) | {
+    f"{m}{i}{j}" for m in ("Tpfix", "R", "N", "P") for i in range(3) for j in range(3)
+}
+_KINDS = {"state": set(_STATE_MAP), "earth_rnp": _RNP_HEADER, "aero": set(_AERO_MAP)}
+
+# derivative groups JEOD may log at t = 0 before computing them (COLUMNS.md)
+_DERIV_GROUPS = {
+    "trans_accel": vec_columns("a_j2000", "mps2"),
+    "non_grav_accel": vec_columns("a_nongrav_j2000", "mps2"),
+    "rot_accel": vec_columns("wdot_body", "radps2"),
+}
+
+
+def _read_trick_csv(path: Path) -> tuple[list[str], np.ndarray]:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise DyncompInputError(f"{path}: file not found") from None
+    except UnicodeDecodeError as e:
+        raise DyncompInputError(f"{path}: not UTF-8 text ({e})") from None
+    rows = [r for r in csv.reader(text.splitlines()) if any(c.strip() for c in r)]
+    if not rows:
+        raise DyncompInputError(f"{path}: empty file")
+    # Trick headers may carry units in braces: "name {unit}"; keep the name only
+    header = [h.strip().split(" {")[0].strip() for h in rows[0]]
+    data = np.empty((len(rows) - 1, len(header)))
+    for i, row in enumerate(rows[1:]):
+        if len(row) != len(header):
+            raise DyncompInputError(
+                f"{path}: row {i + 1}, column {header[min(len(row), len(header) - 1)]!r}: "
+                f"{len(row)} cells, expected {len(header)} (truncated line?)"
+            )
+        for j, c in enumerate(row):
+            try:
+                data[i, j] = float(c)
+            except ValueError:
+                raise DyncompInputError(
+                    f"{path}: row {i + 1}, column {header[j]!r}: {c!r} is not a number"
+                ) from None
+    return header, data
+
+
+def detect_kind(header: list[str], path: str | Path = "<file>") -> str:
+    """Kind of a JEOD ASCII log from its header: 'state', 'earth_rnp' or 'aero'."""
+    hs = set(header)
+    for kind, want in _KINDS.items():
+        if hs == want:
+            return kind
+    best = min(_KINDS, key=lambda k: len(_KINDS[k] ^ hs))
+    miss = sorted(_KINDS[best] - hs)
+    extra = sorted(hs - _KINDS[best])
+    raise DyncompInputError(
+        f"{path}: header is not a known JEOD SIM_dyncomp log (closest: {best!r}; "
+        f"missing columns {miss or 'none'}, unexpected columns {extra or 'none'})"
+    )
+
+
+def _base_meta(scenario: str, path: Path, kind: str) -> dict:
+    return {
+        "schema_version": SCHEMA_VERSION,
+        "federate": JEOD_FEDERATE,
+        "federate_version": JEOD_VERSION,
+        "scenario": scenario,
+        "epoch_utc": JEOD_EPOCH_UTC,
+        "tai_minus_utc_s": JEOD_TAI_MINUS_UTC_S,
+        "ut1_minus_utc_s": JEOD_UT1_MINUS_UTC_S,
+        "models": {
+            "source": "JEOD 5.x verif/SIM_dyncomp as built (settings: SCENARIOS.md sec. 12)",
+            "earth_gravity_field": "GGM05C",
+        },
+        "euler_sequences": dict(JEOD_EULER_SEQUENCES),
+        "constants": dict(JEOD_CONSTANTS),
+        "import": {
+            "source_format": f"JEOD/Trick ASCII CSV ({kind})",
+            "kind": kind,
+            "file": path.name,
+            "conversions": [],
+            "constants_source": "SCENARIOS.md sec. 4 (values of the JEOD build, not logged "
+            "in this file); constants_end not available",
+        },
+    }
+
+
+def _quat_continuity(t: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, list[int]]:
+    """Flip rows so that consecutive quaternions of one contiguous stretch of the log (rows at
+    most 1.5 median steps apart) have a non-negative dot product; across gaps (the reference
+    files keep windows of rows) the sign is left as logged."""
+    q = q.copy()
+    flipped: list[int] = []
+    if len(t) < 2:
+        return q, flipped
+    max_gap = 1.5 * float(np.median(np.diff(t)))
+    for i in range(1, len(q)):
+        if t[i] - t[i - 1] <= max_gap and float(np.dot(q[i], q[i - 1])) < 0.0:
+            q[i] = -q[i]
+            flipped.append(i + 1)
+    return q, flipped
+
+
+def import_jeod_csv(path: str | Path, scenario: str, kind: str | None = None) -> FederateLog:
+    """Import one JEOD SIM_dyncomp ASCII log; ``kind`` None = detect from the header."""
+    path = Path(path)
+    if not scenario or not isinstance(scenario, str):
+        raise DyncompInputError(f"{path}: a scenario id is required (e.g. RUN_3B)")
+    header, data = _read_trick_csv(path)
+    detected = detect_kind(header, path)
+    if kind is not None and kind != detected:
+        raise DyncompInputError(
+            f"{path}: kind {kind!r} requested but the header is that of a {detected!r} log"
+        )
+    kind = detected
+    raw = {h: data[:, j] for j, h in enumerate(header)}
+    meta = _base_meta(scenario, path, kind)
+    conv: list[str] = meta["import"]["conversions"]
+    cols: dict[str, np.ndarray] = {}
+    if kind == "state":
+        for src, dst in _STATE_MAP.items():
+            cols[dst] = raw[src].copy()
+        conv.append("column renames to schema names (units already SI)")
+        q = np.column_stack([cols[f"q_j2000_body_{c}"] for c in "sxyz"])
+        q, flipped = _quat_continuity(cols["t_s"], q)
+        for k, c in enumerate("sxyz"):
+            cols[f"q_j2000_body_{c}"] = q[:, k]
+        conv.append(
+            "quaternion Q_parent_this kept (already left-transformation, scalar first); sign "
+            "continuity enforced within contiguous stretches (q -> -q where the dot product "
+            "with the previous row, at most 1.5 log steps earlier, is negative; across gaps "
+            f"the logged sign is kept): {len(flipped)} row(s) flipped"
+            + (f" (data rows {flipped})" if flipped else "")
+        )
+        meta["import"]["quaternion_rows_flipped"] = flipped
+        conv.append("T_parent_this kept as T_j2000_body (v_body = T v_inertial)")
+        t0_zero = []
+        if len(cols["t_s"]) > 1 and cols["t_s"][0] == 0.0:
+            for jeod_name, names in _DERIV_GROUPS.items():
+                at0 = np.array([cols[n][0] for n in names])
+                nxt = np.array([cols[n][1] for n in names])
+                if np.all(at0 == 0.0) and np.any(nxt != 0.0):
+                    t0_zero.extend(names)
+                    conv.append(
+                        f"{jeod_name} is all zero at t = 0 (JEOD logs derivatives before "
+                        "computing them): row kept, flagged in import.unset_at_t0"
+                    )
+        meta["import"]["unset_at_t0"] = {"time_s": 0.0, "columns": t0_zero}
+    elif kind == "aero":
+        for src, dst in _AERO_MAP.items():
+            cols[dst] = raw[src].copy()
+        conv.append(
+            "column renames: Faero -> f_aero_struct_N, Taero -> tau_aero_struct_Nm (structural "
+            "frame, as JEOD's aero_drag.aero_force), rho -> rho_kgpm3"
+        )
+    else:  # earth_rnp
+        for src, dst in _RNP_SCALARS.items():
+            cols[dst] = raw[src].copy()
+        cols["eqeq_rad"] = cols["eqeq_rad"] * SEC_OF_TIME_TO_RAD
+        conv.append("eq_equi: seconds of time -> rad (x 2*pi/86400)")
+        for i in range(3):
+            for j in range(3):
+                cols[f"T_j2000_to_ecef_{i}{j}"] = raw[f"Tpfix{i}{j}"].copy()
+                for m in ("P", "N", "R"):
+                    # JEOD's earth.rnp.{P,N,R}J2000.rotation is the transpose
+                    cols[f"{m}_{i}{j}"] = raw[f"{m}{j}{i}"].copy()
+        conv.append("P, N, R: JEOD stores them transposed -> transposed back to conventional")
+        conv.append("Tpfix -> T_j2000_to_ecef unchanged (already conventional, J2000 -> ECEF)")
+        conv.append("nut_lon -> dpsi_rad, nut_obl -> deps_rad, theta_gast -> gast_rad")
+    log = FederateLog(columns=cols, meta=meta, source=str(path))
+    validate_log(log, path)
+    return log
+
+
+def _same_times(ta: np.ndarray, tb: np.ndarray, tol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
+    """Index pairs (ia, ib) of times equal within ``tol``."""
+    j = np.searchsorted(tb, ta)
+    ia, ib = [], []
+    for i, k in enumerate(j):
+        for kk in (k - 1, k):
+            if 0 <= kk < len(tb) and abs(tb[kk] - ta[i]) <= tol:
+                ia.append(i)
+                ib.append(kk)
+                break
+    return np.array(ia, dtype=int), np.array(ib, dtype=int)
+
+
+def merge_logs(a: FederateLog, b: FederateLog, rtol: float = 1e-12) -> FederateLog:
+    """Join two logs of the same run on their common times (inner join, |Δt| ≤ 1e-9 s).
+
+    Columns present in both must agree to ``rtol`` (relative, absolute for zeros) on every
+    common row, else the merge is refused naming the column and time.
+    """
+    sa, sb = a.meta.get("scenario"), b.meta.get("scenario")
+    if sa != sb:
+        raise DyncompInputError(
+            f"{a.source} / {b.source}: cannot merge logs of different scenarios ({sa} vs {sb})"
+        )
+    ia, ib = _same_times(a.t, b.t)
+    if ia.size == 0:
+        raise DyncompInputError(f"{a.source} / {b.source}: no common times to merge on")
+    cols = {n: v[ia].copy() for n, v in a.columns.items()}
+    for n, v in b.columns.items():
+        vb = v[ib]
+        if n in cols:
+            if n == "t_s":
+                continue
+            va = cols[n]
+            bad = np.flatnonzero(np.abs(va - vb) > rtol * np.maximum(np.abs(va), np.abs(vb)))
+            if bad.size:
+                k = int(bad[0])
+                raise DyncompInputError(
+                    f"{a.source} / {b.source}: column {n!r} differs at t = {cols['t_s'][k]} s "
+                    f"({va[k]!r} vs {vb[k]!r}); not logs of the same run?"
+                )
+        else:
+            cols[n] = vb.copy()
+    meta = {k: v for k, v in a.meta.items() if k != "import"}
+    imports = []
+    for m in (a.meta, b.meta):
+        imp = m.get("import")
+        if imp is None:
+            continue
+        imports.extend(imp.get("parts", [imp]))
+    meta["import"] = {
+        "source_format": "merge of " + " + ".join(p.get("source_format", "?") for p in imports),
+        "file": " + ".join(p.get("file", "?") for p in imports),
+        "conversions": [
+            f"inner join on common times (|dt| <= 1e-9 s): {ia.size} rows "
+            f"({len(a)} in {Path(a.source).name or 'A'}, {len(b)} in {Path(b.source).name or 'B'})"
+        ]
+        + [f"{p.get('file', '?')}: {c}" for p in imports for c in p.get("conversions", [])],
+        "parts": imports,
+        "unset_at_t0": {
+            "time_s": 0.0,
+            "columns": sorted(
+                {c for p in imports for c in p.get("unset_at_t0", {}).get("columns", [])}
+            ),
+        },
+    }
+    log = FederateLog(columns=cols, meta=meta, source=f"{a.source}+{b.source}")
+    validate_log(log, log.source)
+    return log
+
+
+__all__ = ["SEC_OF_TIME_TO_RAD", "detect_kind", "import_jeod_csv", "mat_columns", "merge_logs"]

@@ -1,0 +1,264 @@
+"""Reports of one or many comparisons: terminal table, JSON, JUnit XML, HTML with plots.
+
+``results`` is always a list of :class:`dyncomp.compare.ComparisonResult`; the writers group
+them by scenario and put an overview table first. Every file is written atomically.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+import json
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from dyncomp.compare.engine import FAIL, INFO, NOT_COMPARABLE, PASS, ComparisonResult
+from dyncomp.logio import atomic_write_bytes, atomic_write_text
+
+_SHORT = {PASS: "PASS", FAIL: "FAIL", NOT_COMPARABLE: "N-C", INFO: "info"}
+
+
+def _num(x: float | None) -> str:
+    if x is None:
+        return "-"
+    if isinstance(x, float) and math.isinf(x):
+        return "inf"
+    return f"{x:.3e}"
+
+
+def _rows(r: ComparisonResult) -> list[list[str]]:
+    rows = []
+    for c in r.results:
+        tol = "-" if c.tolerance is None else f"{c.tolerance:g}"
+        rows.append(
+            [
+                c.id,
+                f"{_num(c.value)} {c.unit}" if c.value is not None else "-",
+                "-" if c.t_of_max_s is None else f"{c.t_of_max_s:g}",
+                f"{tol} {c.unit}" if c.tolerance is not None else "-",
+                _num(c.margin) if c.margin is not None else "-",
+                _SHORT[c.status] + ("" if c.criterion.kind == "pass" else " (info)")
+                if c.status != INFO
+                else "info",
+                c.reason,
+            ]
+        )
+    return rows
+
+
+def format_table(results: Sequence[ComparisonResult]) -> str:
+    """Plain-text aligned table: value, time of max, tolerance, margin, PASS/FAIL/N-C."""
+    out = []
+    head = ["criterion", "max diff", "t of max [s]", "tolerance", "margin", "status", "note"]
+    for r in results:
+        out.append(f"== {r.scenario} [{r.criteria_set}: {r.title}]  A: {r.label_a}  B: {r.label_b}")
+        al = r.alignment
+        out.append(
+            f"   alignment: {al.get('method')} ({al.get('n_common', 0)} common rows"
+            + (f", {al['interpolated']} interpolated" if al.get("interpolated") else "")
+            + ")"
+        )
+        for n in r.notes:
+            out.append(f"   note: {n}")
+        rows = [head, *_rows(r)]
+        w = [max(len(row[j]) for row in rows) for j in range(len(head))]
+        for i, row in enumerate(rows):
+            out.append("   " + "  ".join(cell.ljust(w[j]) for j, cell in enumerate(row)).rstrip())
+            if i == 0:
+                out.append("   " + "  ".join("-" * x for x in w))
+        out.append("   " + r.summary_line())
+    if len(results) > 1:
+        n_pass = sum(r.status == "PASS" for r in results)
+        out.append(f"== overall: {n_pass}/{len(results)} comparisons passed")
+    return "\n".join(out)
+
+
+#: the name the suite uses
+render_terminal = format_table
+
+# ------------------------------------------------------------------------------ JSON
+
+
+def results_to_dict(results: Sequence[ComparisonResult]) -> dict:
+    by = _grouped(results)
+    return {
+        "overview": [
+            {"scenario": r.scenario, "criteria_set": r.criteria_set, "status": r.status}
+            for r in results
+        ],
+        "passed": all(r.passed for r in results),
+        "scenarios": {sc: [r.to_dict() for r in rs] for sc, rs in by.items()},
+    }
+
+
+def write_json(results: Sequence[ComparisonResult], path: str | Path) -> None:
+    """All results (with difference series) as one JSON document; atomic."""
+    atomic_write_text(path, json.dumps(results_to_dict(results), indent=1, allow_nan=False))
+
+
+# ------------------------------------------------------------------------------ JUnit
+
+
+def write_junit(results: Sequence[ComparisonResult], path: str | Path) -> None:
+    """One testsuite per comparison, one testcase per criterion; failures and skipped
+    (not comparable / informational) elements carry the numbers; atomic."""
+    root = ET.Element("testsuites", name="dyncomp")
+    for r in results:
+        fails = sum(c.status == FAIL for c in r.results)
+        skips = sum(c.status in (NOT_COMPARABLE, INFO) for c in r.results)
+        errs = sum(c.status == NOT_COMPARABLE and c.criterion.kind == "pass" for c in r.results)
+        suite = ET.SubElement(
+            root,
+            "testsuite",
+            name=f"{r.scenario} [{r.criteria_set}] {r.label_a} vs {r.label_b}",
+            tests=str(len(r.results)),
+            failures=str(fails),
+            errors=str(errs),
+            skipped=str(skips - errs),
+        )
+        for c in r.results:
+            tc = ET.SubElement(
+                suite, "testcase", classname=f"{r.scenario}.{r.criteria_set}", name=c.id
+            )
+            msg = (
+                f"max {_num(c.value)} {c.unit} at t = {c.t_of_max_s} s; tolerance "
+                f"{c.tolerance} {c.unit}; margin {_num(c.margin)}"
+            )
+            if c.status == FAIL:
+                ET.SubElement(
+                    tc, "failure", message=msg, type="tolerance"
+                ).text = f"{c.description}: {msg}"
+            elif c.status == NOT_COMPARABLE and c.criterion.kind == "pass":
+                ET.SubElement(
+                    tc, "error", message=f"not comparable: {c.reason}", type="NC"
+                ).text = (
+                    f"{c.description}: not comparable ({c.reason}); the comparison is incomplete"
+                )
+            elif c.status == NOT_COMPARABLE:
+                ET.SubElement(tc, "skipped", message=f"not comparable (info): {c.reason}")
+            elif c.status == INFO:
+                ET.SubElement(tc, "skipped", message=f"informational: {msg}")
+            ET.SubElement(tc, "system-out").text = msg
+    data = ET.tostring(root, encoding="utf-8", xml_declaration=True)
+    atomic_write_bytes(path, data)
+
+
+# ------------------------------------------------------------------------------ HTML
+
+
+def _grouped(results: Sequence[ComparisonResult]) -> dict[str, list[ComparisonResult]]:
+    by: dict[str, list[ComparisonResult]] = {}
+    for r in results:
+        by.setdefault(r.scenario, []).append(r)
+    return by
+
+
+def _plot_png(c, title: str) -> bytes:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.0, 2.8), dpi=80)
+    t = c.times_s
+    y = c.series
+    per_axis = c.details.get("per_axis_series_rad")
+    scale = {"deg": math.pi / 180.0}.get(c.unit, 1.0)
+    if per_axis:
+        for name, s in per_axis.items():
+            ax.plot(t, np.asarray(s) / scale, ".-", ms=3, lw=0.8, label=name)
+    else:
+        ax.plot(t, y, ".-", ms=3, lw=0.8, label="|A - B|")
+    if c.tolerance is not None:
+        ax.axhline(c.tolerance, color="r", ls="--", lw=1, label=f"tolerance {c.tolerance:g}")
+    pos = y[np.isfinite(y) & (y > 0)]
+    if pos.size and (c.tolerance is None or c.tolerance > 0):
+        lo = min(pos.min(), c.tolerance or pos.min())
+        hi = max(pos.max(), c.tolerance or pos.max())
+        if hi / lo > 50:
+            ax.set_yscale("log")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel(f"difference [{c.unit}]")
+    ax.set_title(title, fontsize=9)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    return buf.getvalue()
+
+
+_CSS = """body{font-family:sans-serif;margin:1.5em}table{border-collapse:collapse;margin:.5em 0}
+td,th{border:1px solid #bbb;padding:2px 8px;font-size:90%;text-align:left}
+.PASS{background:#d8f5d8}.FAIL{background:#f8d0d0}.NOT_COMPARABLE,.INCOMPLETE{background:#f8ecc0}
+.INFO{background:#eef}"""
+
+
+def write_html(
+    results: Sequence[ComparisonResult], path: str | Path, title: str = "dyncomp report"
+) -> None:
+    """Overview table, then per scenario and comparison a summary table and, per criterion
+    with a time series, a plot of the difference with the tolerance line (PNG, base64)."""
+    e = html.escape
+    parts = [
+        f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{e(title)}</title>"
+        f"<style>{_CSS}</style></head><body><h1>{e(title)}</h1>",
+        "<h2>Overview</h2><table><tr><th>scenario</th><th>criteria</th><th>A</th><th>B</th>"
+        "<th>status</th><th>summary</th></tr>",
+    ]
+    for r in results:
+        parts.append(
+            f"<tr class='{r.status}'><td>{e(r.scenario)}</td><td>{e(r.criteria_set)}</td>"
+            f"<td>{e(r.label_a)}</td><td>{e(r.label_b)}</td><td>{r.status}</td>"
+            f"<td>{e(r.summary_line())}</td></tr>"
+        )
+    parts.append("</table>")
+    for sc, rs in _grouped(results).items():
+        parts.append(f"<h2>{e(sc)}</h2>")
+        for k, r in enumerate(rs):
+            parts.append(
+                f"<h3>{e(r.criteria_set)}: {e(r.title)} — {e(r.label_a)} vs {e(r.label_b)}</h3>"
+                f"<p>status <b>{r.status}</b>; alignment {e(str(r.alignment.get('method')))} "
+                f"({r.alignment.get('n_common', 0)} common rows)</p>"
+            )
+            for n in r.notes:
+                parts.append(f"<p>note: {e(n)}</p>")
+            parts.append(
+                "<table><tr><th>criterion</th><th>max diff</th><th>t of max [s]</th>"
+                "<th>tolerance</th><th>margin</th><th>status</th><th>note</th></tr>"
+            )
+            for c, row in zip(r.results, _rows(r), strict=True):
+                parts.append(
+                    f"<tr class='{c.status}'>" + "".join(f"<td>{e(x)}</td>" for x in row) + "</tr>"
+                )
+            parts.append("</table>")
+            for c in r.results:
+                if c.times_s.size == 0:
+                    continue
+                png = _plot_png(c, f"{r.scenario} {c.id}: {c.description}")
+                b64 = base64.b64encode(png).decode("ascii")
+                parts.append(
+                    f"<h4 id='{e(sc)}-{k}-{e(c.id)}'>{e(c.id)} — {e(c.description)}</h4>"
+                    f"<p>max {_num(c.value)} {e(c.unit)} at t = {c.t_of_max_s} s; tolerance "
+                    f"{c.tolerance if c.tolerance is not None else '-'} {e(c.unit)}; margin "
+                    f"{_num(c.margin)}; {c.status}</p>"
+                    f"<img alt='{e(c.id)}' src='data:image/png;base64,{b64}'>"
+                )
+    parts.append("</body></html>")
+    atomic_write_text(path, "\n".join(parts))
+
+
+__all__ = [
+    "format_table",
+    "render_terminal",
+    "results_to_dict",
+    "write_html",
+    "write_json",
+    "write_junit",
+]
