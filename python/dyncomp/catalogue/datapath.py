@@ -98,21 +98,22 @@ _HEADER_KEYS = ("max_degree", "earth_gravity_constant", "radius")
 def read_gfc_header(path: str | os.PathLike[str]) -> GfcHeader:
     """Read the header of an ICGEM .gfc file (up to ``end_of_head``)."""
     p = Path(path)
-    values: dict[str, str] = {}
+    head: list[str] = []
     found_end = False
     with p.open(encoding="utf-8", errors="replace") as fh:
         for line in fh:
             if line.startswith("end_of_head"):
                 found_end = True
                 break
-            parts = line.split()
-            if len(parts) >= 2 and parts[0] in (
-                *_HEADER_KEYS,
-                "norm",
-                "tide_system",
-                "modelname",
-            ):
-                values.setdefault(parts[0], parts[1])
+            if line.startswith("begin_of_head"):
+                head = []  # free text before begin_of_head is not header
+                continue
+            head.append(line)
+    values: dict[str, str] = {}
+    for line in head:
+        parts = line.split()
+        if len(parts) >= 2 and parts[0] in (*_HEADER_KEYS, "norm", "tide_system", "modelname"):
+            values.setdefault(parts[0], parts[1])
     if not found_end:
         raise DyncompInputError(f"{p}: not an ICGEM .gfc file (no 'end_of_head' line)")
     missing = [k for k in _HEADER_KEYS if k not in values]
