@@ -1,0 +1,342 @@
+"""The reference federate's simulation loop against independent references.
+
+* an analytic Kepler propagation (written here, evaluated in mpmath) of a RUN_2-like
+  scenario: point-mass Earth, typical orbit, 8 h;
+* torque-free rigid-body motion (inertial zero rate keeps the attitude constant);
+* JEOD's logged rows of RUN_8A, RUN_9A and RUN_10A (../shared/reference/jeod).
+"""
+
+from __future__ import annotations
+
+import copy
+import csv
+import json
+import math
+
+import mpmath as mp
+import numpy as np
+import pytest
+
+from dyncomp import _core
+
+MU = 3.986004415e14
+D2R = math.pi / 180.0
+
+
+def typical(duration_s: float = 28800.0, method: str = "rk4_parity") -> dict:
+    """A RUN_2-like resolved scenario (contract JSON of dyncomp_sim::config)."""
+    return {
+        "id": "TEST_RUN_2_LIKE",
+        "time": {
+            "epoch_utc_ymdhm": [2007, 11, 20, 0, 0],
+            "epoch_utc_sec": 0.0,
+            "tai_minus_utc_s": 32.0,
+            "ut1_minus_tai_s": -32.469,
+            "tt_minus_tai_s": 32.184,
+        },
+        "duration_s": duration_s,
+        "log_interval_s": 60.0,
+        "earth": {
+            "r_eq_m": 6378137.0,
+            "flattening_inv": 298.257223563,
+            "omega_radps": 7.292115146706388e-5,
+            "polar_motion_rad": None,
+            "rnp_update_interval_s": 60.0,
+        },
+        "gravity": {
+            "mu_earth_m3ps2": MU,
+            "r_ref_m": 6378136.3,
+            "field": None,
+            "gradient": True,
+            "sun": {"enabled": False, "mu_m3ps2": 1.32712440e20},
+            "moon": {"enabled": False, "mu_m3ps2": 4.902801076e12},
+        },
+        "ephemeris_dir": None,
+        "atmosphere": {"model": "none", "f107": 128.8, "f107_avg": 128.8, "ap": 15.7},
+        "drag": {
+            "enabled": False,
+            "cd": 0.02,
+            "area_m2": 1.0,
+            "constant_density_kgpm3": None,
+            "wind_omega_radps": 7.292115146706388e-5,
+        },
+        "mass": {
+            "name": "iss",
+            "mass_kg": 400000.0,
+            "cm_struct_m": [-3.0, -1.5, 4.0],
+            "inertia_body_kgm2": [
+                [1.02e8, -6.96e6, -5.48e6],
+                [-6.96e6, 0.91e8, 5.90e5],
+                [-5.48e6, 5.90e5, 1.64e8],
+            ],
+            "t_struct_to_body": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        },
+        "initial_state": {
+            "r_j2000_m": [-4292653.41, 955168.47, 5139356.57],
+            "v_j2000_mps": [109.649663, -7527.726490, 1484.521489],
+            "attitude_reference": "lvlh",
+            "attitude_sequence": "yaw_pitch_roll",
+            "attitude_angles_rad": [0.0, -11.6 * D2R, 0.0],
+            "rate_reference": "lvlh",
+            "rate_body_radps": [0.0, 0.0, 0.0],
+        },
+        "rotation": True,
+        "gravity_gradient_torque": False,
+        "wrenches": [],
+        # dop853: rtol 3e-15 / atol 1e-9 m keeps the 8-h Kepler error below 1e-6 m (rtol 1e-13
+        # gives ~1e-5 m); rtol/atol are ignored by rk4_parity.
+        "integrator": {"method": method, "step_s": 0.03125, "rtol": 3e-15, "atol": 1e-9},
+        "euler_sequences": {"lvlh": "pitch_yaw_roll", "j2000": "roll_pitch_yaw"},
+    }
+
+
+SPHERE = {
+    "name": "sphere",
+    "mass_kg": 1.0,
+    "cm_struct_m": [0.0, 0.0, 0.0],
+    "inertia_body_kgm2": [[0.4, 0.0, 0.0], [0.0, 0.4, 0.0], [0.0, 0.0, 0.4]],
+    "t_struct_to_body": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+}
+CYLINDER = {
+    "name": "cylinder",
+    "mass_kg": 1000.0,
+    "cm_struct_m": [6.0, 0.0, 0.0],
+    "inertia_body_kgm2": [[500.0, 0.0, 0.0], [0.0, 12250.0, 0.0], [0.0, 0.0, 12250.0]],
+    "t_struct_to_body": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+}
+
+
+def run(cfg: dict) -> dict:
+    return _core.run_scenario(json.dumps(cfg))
+
+
+def col3(out: dict, prefix: str, suffix: str) -> np.ndarray:
+    c = out["columns"]
+    return np.array([c[f"{prefix}_{a}{suffix}"] for a in "xyz"]).T
+
+
+def tmat(out: dict) -> np.ndarray:
+    c = out["columns"]
+    n = len(c["t_s"])
+    return (
+        np.array([[c[f"T_j2000_body_{i}{j}"] for j in range(3)] for i in range(3)])
+        .transpose(2, 0, 1)
+        .reshape(n, 3, 3)
+    )
+
+
+def kepler(r0, v0, mu, times):
+    """Analytic two-body position and velocity (Lagrange f, g with Kepler's equation), mpmath."""
+    mp.mp.dps = 40
+    r0 = [mp.mpf(x) for x in r0]
+    v0 = [mp.mpf(x) for x in v0]
+    mu = mp.mpf(mu)
+    dot = lambda a, b: sum(x * y for x, y in zip(a, b, strict=True))  # noqa: E731
+    rm0 = mp.sqrt(dot(r0, r0))
+    a = 1 / (2 / rm0 - dot(v0, v0) / mu)
+    n = mp.sqrt(mu / a**3)
+    ecos = 1 - rm0 / a
+    esin = dot(r0, v0) / mp.sqrt(mu * a)
+    e = mp.sqrt(ecos**2 + esin**2)
+    e0 = mp.atan2(esin, ecos)
+    m0 = e0 - esin
+    out_r, out_v = [], []
+    for t in times:
+        t = mp.mpf(t)
+        m = m0 + n * t
+        ea = m
+        for _ in range(60):
+            ea = ea - (ea - e * mp.sin(ea) - m) / (1 - e * mp.cos(ea))
+        de = ea - e0
+        f = 1 - a / rm0 * (1 - mp.cos(de))
+        g = t - (de - mp.sin(de)) / n
+        r = [f * x + g * y for x, y in zip(r0, v0, strict=True)]
+        rm = mp.sqrt(dot(r, r))
+        fd = -mp.sqrt(mu * a) * mp.sin(de) / (rm * rm0)
+        gd = 1 - a / rm * (1 - mp.cos(de))
+        v = [fd * x + gd * y for x, y in zip(r0, v0, strict=True)]
+        out_r.append([float(x) for x in r])
+        out_v.append([float(x) for x in v])
+    return np.array(out_r), np.array(out_v), float(a)
+
+
+@pytest.fixture(scope="module")
+def kepler_ref():
+    cfg = typical()
+    t = np.arange(0, 28800.0 + 1, 60.0)
+    return kepler(cfg["initial_state"]["r_j2000_m"], cfg["initial_state"]["v_j2000_mps"], MU, t)
+
+
+@pytest.mark.parametrize("method,tol", [("dop853", 1e-6), ("rk4_parity", 1e-5)])
+def test_kepler_run2_like(kepler_ref, method, tol):
+    r_ref, v_ref, a_ref = kepler_ref
+    out = run(typical(method=method))
+    r = col3(out, "r_j2000", "_m")
+    assert r.shape == r_ref.shape
+    err = np.max(np.linalg.norm(r - r_ref, axis=1))
+    verr = np.max(np.linalg.norm(col3(out, "v_j2000", "_mps") - v_ref, axis=1))
+    sma = np.array(out["columns"]["sma_m"])
+    drift = np.max(np.abs(sma - a_ref))
+    print(
+        f"{method}: max |r - r_kepler| = {err:.3e} m, max |v - v_kepler| = {verr:.3e} m/s, "
+        f"max |sma - a0| = {drift:.3e} m, stats {out['stats']}"
+    )
+    assert err <= tol
+    assert drift <= 1e-6
+
+
+def attitude_angle_deg(t_a: np.ndarray, t_b: np.ndarray) -> np.ndarray:
+    """Rotation angle [deg] between two stacks of J2000->body matrices (small-angle safe)."""
+    m = t_a @ np.transpose(t_b, (0, 2, 1))
+    ax = np.stack(
+        [m[:, 2, 1] - m[:, 1, 2], m[:, 0, 2] - m[:, 2, 0], m[:, 1, 0] - m[:, 0, 1]], axis=1
+    )
+    s = np.linalg.norm(ax, axis=1) / 2.0
+    c = (np.trace(m, axis1=1, axis2=2) - 1.0) / 2.0
+    return np.degrees(np.arctan2(s, c))
+
+
+def test_torque_free_iss_zero_inertial_rate_keeps_attitude():
+    cfg = typical()
+    cfg["initial_state"]["rate_reference"] = "j2000"
+    out = run(cfg)
+    t = tmat(out)
+    ang = np.radians(attitude_angle_deg(t, np.repeat(t[:1], len(t), axis=0)))
+    w = np.max(np.abs(col3(out, "w_body", "_radps")))
+    print(
+        f"torque-free ISS, zero inertial rate: max attitude change {ang.max():.3e} rad, max |w| {w:.3e} rad/s"
+    )
+    assert ang.max() <= 1e-10
+    assert w == 0.0
+
+
+def jeod_rows(shared, run_id: str) -> dict[str, np.ndarray]:
+    path = shared / "reference" / "jeod" / f"{run_id}_log_state_ASCII.csv"
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def jeod_case(run_id: str) -> dict:
+    cfg = typical()
+    cfg["id"] = run_id
+    if run_id == "RUN_8A":
+        cfg["mass"] = copy.deepcopy(SPHERE)
+        cfg["initial_state"]["rate_reference"] = "j2000"
+    elif run_id == "RUN_9A":
+        cfg["initial_state"]["rate_reference"] = "j2000"
+        cfg["wrenches"] = [
+            {
+                "name": "torque",
+                "force_struct_n": [0.0, 0.0, 0.0],
+                "torque_struct_nm": [10.0, 0.0, 0.0],
+                "t_on_s": 1000.0,
+                "t_off_s": 2000.0,
+            }
+        ]
+    elif run_id == "RUN_9C":
+        cfg["initial_state"]["rate_reference"] = "j2000"
+        cfg["wrenches"] = [
+            {
+                "name": "push",
+                "force_struct_n": [10.0, 0.0, 0.0],
+                "torque_struct_nm": [10.0, 0.0, 0.0],
+                "t_on_s": 1000.0,
+                "t_off_s": 2000.0,
+            }
+        ]
+    elif run_id == "RUN_6C":
+        # JEOD's validation rows were made with the burn ending at 1048 s (reference README).
+        cfg["mass"] = copy.deepcopy(CYLINDER)
+        cfg["initial_state"]["attitude_angles_rad"] = [0.0, 0.0, 0.0]
+        cfg["wrenches"] = [
+            {
+                "name": "burn",
+                "force_struct_n": [0.0, -29000.0, 0.0],
+                "torque_struct_nm": [0.0, 0.0, 0.0],
+                "t_on_s": 1000.0,
+                "t_off_s": 1048.0,
+            }
+        ]
+    elif run_id == "RUN_5C":
+        cfg["initial_state"]["r_j2000_m"] = [-4315967.74, 960356.20, 5167269.53]
+        cfg["initial_state"]["v_j2000_mps"] = [129.091037, -7491.513855, 1452.515654]
+    elif run_id == "RUN_10A":
+        cfg["mass"] = copy.deepcopy(CYLINDER)
+        cfg["gravity_gradient_torque"] = True
+        cfg["initial_state"]["attitude_sequence"] = "roll_pitch_yaw"
+        cfg["initial_state"]["attitude_angles_rad"] = [0.0, 85.0 * D2R, 1.0 * D2R]
+    return cfg
+
+
+# Attitude bound [deg]: 1e-6 deg (the brief's target; achieved in every case).
+JEOD_CASES = [
+    ("RUN_8A", 1e-6),
+    ("RUN_9A", 1e-6),
+    ("RUN_10A", 1e-6),
+    ("RUN_9C", 1e-6),
+    ("RUN_6C", 1e-6),
+    ("RUN_5C", 1e-6),
+]
+
+
+@pytest.mark.parametrize("method", ["rk4_parity", "dop853"])
+@pytest.mark.parametrize("run_id,att_tol_deg", JEOD_CASES)
+def test_jeod_rows(shared, run_id, att_tol_deg, method):
+    """Positions within 1e-3 m and attitude within att_tol_deg of JEOD's logged rows."""
+    ref = jeod_rows(shared, run_id)
+    cfg = jeod_case(run_id)
+    cfg["integrator"]["method"] = method
+    out = run(cfg)
+    t_sim = np.array(out["columns"]["t_s"])
+    idx = np.searchsorted(t_sim, ref["t"])
+    assert np.all(t_sim[idx] == ref["t"])
+    r = col3(out, "r_j2000", "_m")[idx]
+    r_ref = np.stack([ref["r_x"], ref["r_y"], ref["r_z"]], axis=1)
+    perr = np.linalg.norm(r - r_ref, axis=1).max()
+    t_ref = np.stack([ref[f"T{i}{j}"] for i in range(3) for j in range(3)], axis=1).reshape(
+        -1, 3, 3
+    )
+    aerr = attitude_angle_deg(tmat(out)[idx], t_ref).max()
+    w = col3(out, "w_body", "_radps")[idx]
+    w_ref = np.stack([ref["w_x"], ref["w_y"], ref["w_z"]], axis=1)
+    werr = np.abs(w - w_ref).max()
+    print(
+        f"{run_id} {method}: max |dr| = {perr:.3e} m, max attitude error = {aerr:.3e} deg, max |dw| = {werr:.3e} rad/s"
+    )
+    assert perr <= 1e-3
+    assert aerr <= att_tol_deg
+
+
+def test_available_models_and_output_keys():
+    models = _core.available_models()
+    print("available models:", models)
+    assert "point_mass_gravity" in models and "rotation" in models
+    out = run(typical(duration_s=120.0))
+    assert set(out) == {"columns", "constants_start", "constants_end", "models", "stats"}
+    assert out["columns"]["t_s"] == [0.0, 60.0, 120.0]
+    c = out["constants_start"]
+    assert c["mu_earth_m3ps2"] == MU and out["constants_end"] == c
+    # r_pol and e^2 from the ellipsoid (SCENARIOS.md sec. 4 values).
+    print(
+        f"r_pol error {abs(c['r_pol_earth_m'] - 6356752.314245179):.3e} m, e2 error {abs(c['e2_earth'] - 0.0066943799901413165):.3e}"
+    )
+    assert abs(c["r_pol_earth_m"] - 6356752.314245179) < 1e-8
+    assert abs(c["e2_earth"] - 0.0066943799901413165) < 1e-17
+    assert out["stats"]["steps"] == 120 * 32
+    assert out["stats"]["derivative_evaluations"] == 4 * 120 * 32
+
+
+def test_config_errors_name_the_key():
+    cfg = typical(duration_s=60.0)
+    del cfg["mass"]["mass_kg"]
+    with pytest.raises(_core.DyncompError, match="mass_kg"):
+        run(cfg)
+    cfg = typical(duration_s=60.0)
+    cfg["integrator"]["step_s"] = "fast"
+    with pytest.raises(_core.DyncompError, match="step_s"):
+        run(cfg)
+    cfg = typical(duration_s=60.0)
+    cfg["integrator"]["method"] = "euler"
+    with pytest.raises(_core.DyncompError, match=r"integrator\.method"):
+        run(cfg)
