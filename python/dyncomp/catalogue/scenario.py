@@ -782,7 +782,8 @@ def resolve_file(path: Path, fragment_dir: Path = FRAGMENT_DIR) -> Scenario:
             "epoch_utc": epoch_iso,
             "tai_minus_utc_s": time["tai_minus_utc_s"],
             "ut1_minus_tai_s": time["ut1_minus_tai_s"],
-            "ut1_minus_utc_s": time["tai_minus_utc_s"] + time["ut1_minus_tai_s"],
+            # rounded to 1e-9 s: the offsets are given to the ms; avoid binary noise in the text
+            "ut1_minus_utc_s": round(time["tai_minus_utc_s"] + time["ut1_minus_tai_s"], 9),
             "tt_minus_tai_s": time["tt_minus_tai_s"],
         },
         "earth": {
