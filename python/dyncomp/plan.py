@@ -25,7 +25,8 @@ def fmt_num(x: float) -> str:
         return str(x)
     if x == 0.0:
         return "0"
-    if abs(x) >= 1e6 or abs(x) < 1e-3:
+    big_round = abs(x) >= 1e6 and x == int(x) and int(x) % 1000 == 0
+    if big_round or abs(x) >= 1e16 or abs(x) < 1e-3:
         m, e = f"{x:.15e}".split("e")
         m = m.rstrip("0").rstrip(".")
         return f"{m}e{int(e)}"
