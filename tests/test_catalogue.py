@@ -4,6 +4,7 @@ orbits match SCENARIOS.md's derived values, PAPER_10A's derived orbit, data-file
 from __future__ import annotations
 
 import math
+import os
 import re
 from pathlib import Path
 
@@ -419,3 +420,8 @@ def test_write_text_atomic(tmp_path):
     print("content:", target.read_text(encoding="utf-8").strip(), "leftovers:", leftovers)
     assert target.read_text(encoding="utf-8") == "second ✓\n"
     assert leftovers == []
+    umask = os.umask(0)
+    os.umask(umask)
+    mode = target.stat().st_mode & 0o777
+    print(f"mode {mode:o} (umask {umask:o})")
+    assert mode == 0o666 & ~umask
