@@ -10,7 +10,7 @@
 //! * [`dop853_integrate`]: integrate `t0 -> t_end`, calling `on_output` at every requested
 //!   output time (by dense output, steps are not shortened for outputs) and returning the
 //!   state at `t_end` in [`IntegrationStats::y_end`].
-//! * [`Dop853`]: a resumable stepper (`step`, `advance_to`, `dense_at`, `restart`,
+//! * [`Dop853`]: a resumable stepper (`step`, `step_to`, `dense_at`, `restart`,
 //!   `set_state`) for a caller that must stop at discontinuities (thrust on/off) or
 //!   modify the state between steps.
 
@@ -534,7 +534,7 @@ impl<const N: usize> Dop853<N> {
     }
 
     /// Step until exactly `t_target` (the last step is shortened to land on it).
-    pub fn advance_to<S: OdeSystem<N>>(
+    pub fn step_to<S: OdeSystem<N>>(
         &mut self,
         sys: &mut S,
         t_target: f64,

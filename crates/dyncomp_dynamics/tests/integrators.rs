@@ -292,7 +292,7 @@ fn dense_output_agrees_with_stepping_to_output_times() {
         let mut st = Dop853::new(&mut sys2, 0.0, &y0(), EIGHT_HOURS, &s).unwrap();
         let (mut max_d, mut err_dense, mut err_step): (f64, f64, f64) = (0.0, 0.0, 0.0);
         for (k, &t) in outputs.iter().enumerate().skip(1) {
-            st.advance_to(&mut sys2, t).unwrap();
+            st.step_to(&mut sys2, t).unwrap();
             assert_eq!(st.t(), t);
             let ex = orb.state(t, MU);
             max_d = max_d.max(dist(&st.y()[..3], &dense[k][..3]));

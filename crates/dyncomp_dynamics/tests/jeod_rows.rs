@@ -271,7 +271,7 @@ fn run_10a_gravity_gradient_matches_jeod() {
     let mut st = Dop853::new(&mut sys, 0.0, &y0, 28800.0, &s).unwrap();
     let mut max_att_d: f64 = 0.0;
     for row in rows.iter().skip(1) {
-        st.advance_to(&mut sys, row.t).unwrap();
+        st.step_to(&mut sys, row.t).unwrap();
         let yy = st.y();
         max_att_d = max_att_d.max(attitude_error_deg(
             quat_normalize([yy[6], yy[7], yy[8], yy[9]]),
