@@ -126,10 +126,11 @@ pub fn eqeq_classical(dpsi: f64, eps_true: f64) -> f64 {
     dpsi * eps_true.cos()
 }
 
-/// Polar motion matrix W (true-of-date Earth-fixed -> ITRF-like ECEF) = R2(-xp) R1(-yp)
-/// (Explanatory Supplement 1992 eq. 3.27-3), xp, yp [rad].
+/// Polar motion matrix W (true-of-date Earth-fixed -> terrestrial ECEF) = R1(-yp) R2(-xp),
+/// the transpose of IERS Conventions 2010 eq. 5.3 W = R3(-s') R2(xp) R1(yp) with s' = 0;
+/// xp, yp [rad].
 pub fn polar_motion(xp: f64, yp: f64) -> Mat3 {
-    mat_mul(&rot2(-xp), &rot1(-yp))
+    mat_mul(&rot1(-yp), &rot2(-xp))
 }
 
 /// Earth orientation at one instant: conventional matrices and the angles behind them.
