@@ -314,10 +314,10 @@ def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>")
         bad = np.flatnonzero(~np.isfinite(arr))
         if bad.size:
             i = int(bad[0])
-            where = f"t = {t[i]!r} s" if name != "t_s" else "time"
+            where = f"t = {float(t[i])!r} s" if name != "t_s" else "time"
             raise _err(
                 path,
-                f"row {i + 1} ({where}), column {name!r}: value {arr[i]!r} is not finite "
+                f"row {i + 1} ({where}), column {name!r}: value {float(arr[i])!r} is not finite "
                 "(NaN/inf not allowed: leave the column out instead)",
             )
     dt = np.diff(t)
@@ -327,7 +327,7 @@ def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>")
         kind = "duplicate" if dt[i - 1] == 0 else "decreasing"
         raise _err(
             path,
-            f"row {i + 1}, column 't_s': {kind} time {t[i]!r} s after {t[i - 1]!r} s "
+            f"row {i + 1}, column 't_s': {kind} time {float(t[i])!r} s after {float(t[i - 1])!r} s "
             "(rows must be strictly increasing in time)",
         )
     # group completeness: a vector/matrix group is all or nothing

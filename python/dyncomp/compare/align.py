@@ -74,9 +74,36 @@ def _segments_ok(t: np.ndarray) -> tuple[np.ndarray, float]:
     return dt <= max_gap, max_gap
 
 
+_ROT_GROUPS = ("P", "N", "R", "T_j2000_to_ecef")
+_RE = vec_columns("r_ecef", "m")
+
+
+def _nodes(k: int, n: int, ok: np.ndarray, want: int = 4) -> np.ndarray:
+    """Up to ``want`` neighbouring row indices around interval [k, k+1], never across a gap."""
+    lo, hi = k, k + 1
+    while hi - lo + 1 < want:
+        grew = False
+        if lo - 1 >= 0 and ok[lo - 1] and (hi - lo) % 2 == 1:
+            lo -= 1
+            grew = True
+        elif hi + 1 < n and ok[hi]:
+            hi += 1
+            grew = True
+        elif lo - 1 >= 0 and ok[lo - 1]:
+            lo -= 1
+            grew = True
+        if not grew:
+            break
+    return np.arange(lo, hi + 1)
+
+
 def interpolate_log(log: FederateLog, tau: np.ndarray, skip_cols: set[str] | None = None):
     """Interpolate ``log`` onto times ``tau`` (inside its span); returns (columns, kept_mask,
-    notes). Columns in ``skip_cols`` (e.g. flagged unset at t = 0) are not used as derivatives."""
+    notes). Columns in ``skip_cols`` (e.g. flagged unset at t = 0) are not used as derivatives.
+
+    Rotation matrices (attitude, P, N, R, T_j2000_to_ecef) are interpolated as rotations
+    (SLERP of their quaternions); r_ecef is recomputed from the interpolated
+    T_j2000_to_ecef and r_j2000 when the log has both."""
     skip_cols = skip_cols or set()
     t = log.t
     ok, _gap = _segments_ok(t)
@@ -93,13 +120,26 @@ def interpolate_log(log: FederateLog, tau: np.ndarray, skip_cols: set[str] | Non
             "position/velocity: Hermite through up to 4 rows using velocity"
             + (" and acceleration" if have_a else "")
         )
+    rot_q: dict[str, np.ndarray] = {}
     if have_q or have_T:
         handled |= set(_Q) | set(_T)
         if have_q:
-            q_all = np.column_stack([cols[c] for c in _Q])
+            q_att = np.column_stack([cols[c] for c in _Q])
+            q_att = q_att / np.linalg.norm(q_att, axis=1)[:, None]
         else:
-            q_all = mat_to_quat(log.mat("T_j2000_body"))
+            q_att = mat_to_quat(log.mat("T_j2000_body"))
         notes.append("attitude: SLERP between neighbouring rows (sign continuity)")
+    for g in _ROT_GROUPS:
+        names = mat_columns(g)
+        if all(c in cols for c in names):
+            handled |= set(names)
+            rot_q[g] = mat_to_quat(log.mat(g))
+    if rot_q:
+        notes.append(f"{', '.join(rot_q)}: SLERP of the rotation")
+    ecef_from_T = have_rv and "T_j2000_to_ecef" in rot_q and all(c in cols for c in _RE)
+    if ecef_from_T:
+        handled |= set(_RE)
+        notes.append("r_ecef: T_j2000_to_ecef r_j2000 of the interpolated values")
     other = [c for c in cols if c not in handled]
     if other:
         notes.append(f"{len(other)} other column(s): 4-point Lagrange")
@@ -117,15 +157,12 @@ def interpolate_log(log: FederateLog, tau: np.ndarray, skip_cols: set[str] | Non
         k = int(np.clip(np.searchsorted(t, tm) - 1, 0, n - 2))
         if not ok[k]:
             continue
-        lo, hi = k, k + 1
-        if lo - 1 >= 0 and ok[lo - 1]:
-            lo -= 1
-        if hi + 1 < n and ok[hi]:
-            hi += 1
-        idx = np.arange(lo, hi + 1)
+        idx = _nodes(k, n, ok)
         tn = t[idx]
         kept[m] = True
         out["t_s"].append(tm)
+        u = float((tm - t[k]) / (t[k + 1] - t[k]))
+        p = None
         if have_rv:
             dr = [r[idx], v[idx]] + ([a[idx]] if have_a else [])
             p, _ = hermite_eval(tn, dr, tm)
@@ -137,8 +174,7 @@ def interpolate_log(log: FederateLog, tau: np.ndarray, skip_cols: set[str] | Non
                 out[_R[j]].append(p[j])
                 out[_V[j]].append(pv[j])
         if have_q or have_T:
-            u = (tm - t[k]) / (t[k + 1] - t[k])
-            qi = slerp(q_all[k], q_all[k + 1], float(u))
+            qi = slerp(q_att[k], q_att[k + 1], u)
             if have_q:
                 for j, c in enumerate(_Q):
                     out[c].append(qi[j])
@@ -146,10 +182,18 @@ def interpolate_log(log: FederateLog, tau: np.ndarray, skip_cols: set[str] | Non
                 Ti = quat_to_mat(qi[None, :])[0]
                 for j, c in enumerate(_T):
                     out[c].append(Ti[j // 3, j % 3])
+        for g, qg in rot_q.items():
+            Mi = quat_to_mat(slerp(qg[k], qg[k + 1], u)[None, :])[0]
+            for j, c in enumerate(mat_columns(g)):
+                out[c].append(Mi[j // 3, j % 3])
+            if g == "T_j2000_to_ecef" and ecef_from_T:
+                re = Mi @ p
+                for j, c in enumerate(_RE):
+                    out[c].append(re[j])
         if other:
-            p, _ = hermite_eval(tn, [X[idx]], tm)
+            px, _ = hermite_eval(tn, [X[idx]], tm)
             for j, c in enumerate(other):
-                out[c].append(p[j])
+                out[c].append(px[j])
     columns = {c: np.asarray(vals, dtype=float) for c, vals in out.items()}
     return columns, kept, notes
 
