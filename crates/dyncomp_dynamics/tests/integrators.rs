@@ -472,3 +472,107 @@ fn per_component_atol_is_used() {
     assert!(b.steps <= d.steps + 1, "{} vs {}", b.steps, d.steps);
     assert!(c.steps < a.steps);
 }
+
+#[test]
+fn rk4_with_known_k1_is_identical() {
+    let mut sys = Kepler { mu: MU, calls: 0 };
+    let k1 = sys.deriv(0.0, &y0());
+    let a = dyncomp_dynamics::rk4_step_with_k1(&mut sys, 0.0, &y0(), &k1, 10.0);
+    assert_eq!(sys.calls, 4, "3 evaluations when k1 is given");
+    let b = rk4_step(&mut sys, 0.0, &y0(), 10.0);
+    println!(
+        "rk4_step_with_k1 vs rk4_step: max |difference| {:.1e}",
+        dist(&a, &b)
+    );
+    assert_eq!(a, b);
+}
+
+/// x'' = u(t) with a thrust u = 2 m/s^2 on [1, 2.5) s: x(t) piecewise quadratic.
+struct Pulse {
+    on: bool,
+    calls: u64,
+}
+
+impl OdeSystem<2> for Pulse {
+    fn deriv(&mut self, _t: f64, y: &[f64; 2]) -> [f64; 2] {
+        self.calls += 1;
+        [y[1], if self.on { 2.0 } else { 0.0 }]
+    }
+}
+
+fn pulse_exact(t: f64) -> [f64; 2] {
+    // x(0) = 0, v(0) = 1.
+    let (t1, t2, u) = (1.0, 2.5, 2.0);
+    if t < t1 {
+        [t, 1.0]
+    } else if t < t2 {
+        let d = t - t1;
+        [t1 + d + 0.5 * u * d * d, 1.0 + u * d]
+    } else {
+        let d = t2 - t1;
+        let (x2, v2) = (t1 + d + 0.5 * u * d * d, 1.0 + u * d);
+        [x2 + v2 * (t - t2), v2]
+    }
+}
+
+#[test]
+fn discontinuity_handled_by_step_to_and_restart() {
+    let s = Dop853Settings::<2> {
+        rtol: 1e-12,
+        atol: 1e-12,
+        ..Default::default()
+    };
+    // Segmented: step exactly to the switching times, change the model, restart.
+    let mut sys = Pulse {
+        on: false,
+        calls: 0,
+    };
+    let mut st = Dop853::new(&mut sys, 0.0, &[0.0, 1.0], 4.0, &s).unwrap();
+    st.step_to(&mut sys, 1.0).unwrap();
+    sys.on = true;
+    st.restart(&mut sys).unwrap();
+    st.step_to(&mut sys, 2.5).unwrap();
+    sys.on = false;
+    st.restart(&mut sys).unwrap();
+    st.step_to(&mut sys, 4.0).unwrap();
+    let ex = pulse_exact(4.0);
+    let seg_err = dist(st.y(), &ex);
+    let seg = st.stats();
+    assert_eq!(seg.evaluations, sys.calls);
+    // set_state: replace the state mid-run (here with the exact state) and continue.
+    let mut sys3 = Pulse {
+        on: false,
+        calls: 0,
+    };
+    let mut st3 = Dop853::new(&mut sys3, 0.0, &[0.0, 1.0], 4.0, &s).unwrap();
+    st3.step_to(&mut sys3, 0.5).unwrap();
+    st3.set_state(&mut sys3, &pulse_exact(0.5)).unwrap();
+    assert!(
+        st3.dense_at(&mut sys3, 0.4).is_err(),
+        "dense output must be gone after set_state"
+    );
+    st3.step_to(&mut sys3, 0.9).unwrap();
+    let set_err = dist(st3.y(), &pulse_exact(0.9));
+    assert_eq!(st3.stats().evaluations, sys3.calls);
+
+    // Unsegmented: the step control has to find the discontinuity by rejections.
+    let mut sys2 = Pulse {
+        on: false,
+        calls: 0,
+    };
+    let mut st2 = Dop853::new(&mut sys2, 0.0, &[0.0, 1.0], 4.0, &s).unwrap();
+    while st2.t() < 4.0 {
+        st2.step(&mut sys2, 4.0).unwrap();
+        // The model switches by the time of the evaluation (a stage may straddle it).
+        let t = st2.t();
+        sys2.on = (1.0..2.5).contains(&t);
+    }
+    let raw_err = dist(st2.y(), &ex);
+    let raw = st2.stats();
+    println!(
+        "thrust pulse: segmented with restart error {seg_err:.2e} ({} steps, {} rejected, {} evaluations); set_state run {set_err:.2e}; unsegmented (switch after steps) error {raw_err:.2e} ({} steps, {} rejected)",
+        seg.steps, seg.rejected, seg.evaluations, raw.steps, raw.rejected
+    );
+    assert!(seg_err < 1e-13 && set_err < 1e-14, "{seg_err} {set_err}");
+    assert!(raw_err > 1e3 * seg_err.max(1e-16));
+}
