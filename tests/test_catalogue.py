@@ -425,3 +425,31 @@ def test_write_text_atomic(tmp_path):
     mode = target.stat().st_mode & 0o777
     print(f"mode {mode:o} (umask {umask:o})")
     assert mode == 0o666 & ~umask
+
+
+def test_override_with_a_field_unknown_to_the_catalogue(tmp_path, monkeypatch, shared):
+    # a field known only by its file: mu and R come from the .gfc header
+    src = (shared / "data" / "gravity" / "GEMT1.gfc").read_text()
+    src = src.replace("3.98600436e+14", "3.9860044e+14").replace("6378137.0", "6378140.0", 1)
+    (tmp_path / "TESTFIELD_v1.gfc").write_text(src)
+    monkeypatch.setenv("DYNCOMP_DATA", f"{tmp_path}{os.pathsep}{shared / 'data' / 'gravity'}")
+    cfg = load_scenario("RUN_2").to_engine_config("reference", gravity_field="TESTFIELD")
+    print(cfg["gravity"])
+    assert cfg["gravity"]["field"] is None
+    assert cfg["gravity"]["mu_earth_m3ps2"] == 3.9860044e14
+    assert cfg["gravity"]["r_ref_m"] == 6378140.0
+    cfg = load_scenario("RUN_3A").to_engine_config("reference", gravity_field="TESTFIELD")
+    assert Path(cfg["gravity"]["field"]["path"]).name == "TESTFIELD_v1.gfc"
+
+
+def test_registered_data_dir_hook(tmp_path, monkeypatch, shared):
+    from dyncomp.catalogue import datapath
+
+    monkeypatch.setenv("DYNCOMP_DATA", str(tmp_path / "empty"))
+    monkeypatch.setattr(datapath, "_registered_dirs", [])
+    with pytest.raises(DyncompInputError):
+        load_scenario("RUN_3B").to_engine_config("reference")
+    datapath.register_data_dir(shared / "data" / "gravity")
+    print("search path:", datapath.data_search_path())
+    cfg = load_scenario("RUN_3B").to_engine_config("reference")
+    assert Path(cfg["gravity"]["field"]["path"]).name == "GGM05C_8x8_truncated.gfc"

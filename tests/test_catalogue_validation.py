@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from dyncomp import DyncompInputError
-from dyncomp.catalogue import resolve_file
+from dyncomp.catalogue import check_fragments, resolve_file
 from dyncomp.catalogue.scenario import FRAGMENT_DIR, RUN_DIR
 
 
@@ -195,3 +195,19 @@ def test_not_toml(tmp_path):
     path.write_text("id = \n")
     msg = _fails(path, frag)
     assert str(path) in msg and "not valid TOML" in msg
+
+
+def test_every_fragment_table_validates():
+    counts = check_fragments()
+    print("fragment tables checked:", counts)
+    assert counts["mass"] == 3 and counts["orbit"] == 3 and counts["wrenches"] == 5
+    assert counts["test_cases"] == 11 and counts["differences"] == 15
+
+
+def test_unused_bad_fragment_is_found(tmp_path):
+    _path, frag = _setup(tmp_path)
+    _edit(frag / "attitude.toml", 'sequence = "roll_pitch_yaw"', 'sequence = "xyz"')
+    with pytest.raises(DyncompInputError) as exc:
+        check_fragments(frag)
+    print(exc.value)
+    assert "gg_offset_lvlh_rate.sequence" in str(exc.value)

@@ -889,6 +889,26 @@ def _models(s: dict[str, Any]) -> tuple[list[str], list[str]]:
     return required, logged_only
 
 
+def check_fragments(fragment_dir: Path = FRAGMENT_DIR) -> dict[str, int]:
+    """Validate every table of every fragment file, used by a scenario or not. Returns the
+    number of tables checked per fragment kind; raises ``DyncompInputError`` at the first fault."""
+    frags = _Fragments(fragment_dir)
+    counts: dict[str, int] = {}
+    for use_key, (fname, section, _schema_name) in _FRAGMENT_FILES.items():
+        doc = _fragment_file(fragment_dir, fname)
+        tables = doc.get(section, {}) if section else doc
+        for name in tables:
+            frag, fpath = frags.get(use_key, name, fragment_dir / fname)
+            if use_key == "mass":
+                _check_mass(fpath, name, frag)
+            if use_key == "wrenches" and not frag["t_off_s"] > frag["t_on_s"]:
+                raise fail(fpath, f"{name}.t_off_s", "must be greater than t_on_s")
+            counts[use_key] = counts.get(use_key, 0) + 1
+    counts["differences"] = len(frags.differences())
+    counts["test_cases"] = len(frags.test_cases())
+    return counts
+
+
 # ---------------------------------------------------------------------------------------------
 # Catalogue
 
