@@ -84,9 +84,17 @@ impl De405Body {
 /// derivative.
 #[inline]
 pub fn chebyshev_value_and_derivative(c: &[f64], t: f64) -> (f64, f64) {
+    let (c0, rest, df) = chebyshev_parts(c, t);
+    (c0 + rest, df)
+}
+
+/// Clenshaw's recurrence split as (c_0, sum_{k>=1} c_k T_k(t), d/dt of the series), so that
+/// the caller can add the dominant constant term without rounding (Clenshaw 1955).
+#[inline]
+fn chebyshev_parts(c: &[f64], t: f64) -> (f64, f64, f64) {
     let n = c.len();
     if n == 0 {
-        return (0.0, 0.0);
+        return (0.0, 0.0, 0.0);
     }
     let two_t = 2.0 * t;
     // b_k = c_k + 2 t b_{k+1} - b_{k+2};  d_k = b_k' = 2 b_{k+1} + 2 t d_{k+1} - d_{k+2}.
@@ -100,7 +108,39 @@ pub fn chebyshev_value_and_derivative(c: &[f64], t: f64) -> (f64, f64) {
         d1 = d0;
     }
     // f = c_0 + t b_1 - b_2;  f' = b_1 + t d_1 - d_2.
-    (c[0] + t * b1 - b2, b1 + t * d1 - d2)
+    (c[0], t * b1 - b2, b1 + t * d1 - d2)
+}
+
+/// Error-free sum: (s, e) with s = fl(a + b) and s + e = a + b exactly (Knuth, TAOCP 2,
+/// sec. 4.2.2, Theorem B).
+#[inline]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// Error-free product without FMA: (p, e) with p = fl(a b) and p + e = a b exactly
+/// (Dekker 1971, Numer. Math. 18, 224, mul12 with Veltkamp splitting).
+#[inline]
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    #[inline]
+    fn split(x: f64) -> (f64, f64) {
+        let c = 134_217_729.0 * x; // 2^27 + 1
+        let hi = c - (c - x);
+        (hi, x - hi)
+    }
+    let p = a * b;
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
+}
+
+/// Double-double (hi, lo) in km to metres, rounded once.
+#[inline]
+fn km_dd_to_m(hi: f64, lo: f64) -> f64 {
+    let (p, e) = two_prod(hi, M_PER_KM);
+    p + (e + lo * M_PER_KM)
 }
 
 /// Chebyshev coefficients of one body: `[n_sets][3][n_coeffs]`, C order, km.
@@ -150,12 +190,13 @@ impl ChebBody {
         })
     }
 
-    /// Position [km] and velocity [km/day] at `d + lo` days after the start of the span,
-    /// with `d + lo` in the span (checked by the caller). The granule is picked with the
-    /// rounded sum `x = d + lo`; the offset into it is formed as `(d - start) + lo`, which
-    /// keeps the time resolution of the small part (~1e-15 day) instead of that of `x`.
+    /// Position [km] as a double-double (hi, lo) and velocity [km/day] at `d + lo` days
+    /// after the start of the span, with `d + lo` in the span (checked by the caller).
+    /// The granule is picked with the rounded sum `x = d + lo`; the offset into it is
+    /// formed as `(d - start) + lo`, which keeps the time resolution of the small part
+    /// (~1e-15 day) instead of that of `x`.
     #[inline]
-    fn state_km(&self, d_days: f64, lo_days: f64, x_days: f64) -> (Vec3, Vec3) {
+    fn state_km(&self, d_days: f64, lo_days: f64, x_days: f64) -> (Vec3, Vec3, Vec3) {
         let mut idx = (x_days / self.days_per_set).floor() as usize;
         if idx >= self.n_sets {
             // x == span exactly: the end of the last granule.
@@ -163,18 +204,20 @@ impl ChebBody {
         }
         // Exact: d and idx*days are multiples of ulp(d) and their difference is small.
         let offset = (d_days - idx as f64 * self.days_per_set) + lo_days;
+        // Normalised time on the granule, t in [-1, 1].
         let t = 2.0 * offset / self.days_per_set - 1.0;
         let dt_dday = 2.0 / self.days_per_set;
         let base = idx * 3 * self.n_coeffs;
-        let mut r = [0.0; 3];
+        let mut r_hi = [0.0; 3];
+        let mut r_lo = [0.0; 3];
         let mut v = [0.0; 3];
         for axis in 0..3 {
             let s = base + axis * self.n_coeffs;
-            let (f, df) = chebyshev_value_and_derivative(&self.coeffs[s..s + self.n_coeffs], t);
-            r[axis] = f;
+            let (c0, rest, df) = chebyshev_parts(&self.coeffs[s..s + self.n_coeffs], t);
+            (r_hi[axis], r_lo[axis]) = two_sum(c0, rest);
             v[axis] = df * dt_dday;
         }
-        (r, v)
+        (r_hi, r_lo, v)
     }
 }
 
@@ -283,11 +326,12 @@ impl De405 {
         jd_tt: (f64, f64),
     ) -> Result<(Vec3, Vec3), EphemError> {
         let (d, lo, x) = self.days_into_span(jd_tt)?;
-        Ok(match body {
+        let (r, _, v) = match body {
             De405Body::Sun => self.sun.state_km(d, lo, x),
             De405Body::Moon => self.moon.state_km(d, lo, x),
             De405Body::EarthMoon => self.emb.state_km(d, lo, x),
-        })
+        };
+        Ok((r, v))
     }
 
     /// Geocentric Sun and Moon [m, m/s], ICRF/J2000 axes, at the two-part Julian date
@@ -296,10 +340,11 @@ impl De405 {
     /// Sun_geocentric = Sun - Earth (Standish 1998, DE405 IOM).
     pub fn sun_moon_geocentric_j2000(&self, jd_tt: (f64, f64)) -> Result<SunMoon, EphemError> {
         let (d, lo, x) = self.days_into_span(jd_tt)?;
-        let (r_sun_bary_km, v_sun_bary_kmpd) = self.sun.state_km(d, lo, x);
-        let (r_moon_km, v_moon_kmpd) = self.moon.state_km(d, lo, x);
-        let (r_emb_km, v_emb_kmpd) = self.emb.state_km(d, lo, x);
+        let (r_sun_hi, r_sun_lo, v_sun_bary_kmpd) = self.sun.state_km(d, lo, x);
+        let (r_moon_hi, r_moon_lo, v_moon_kmpd) = self.moon.state_km(d, lo, x);
+        let (r_emb_hi, r_emb_lo, v_emb_kmpd) = self.emb.state_km(d, lo, x);
         let kmpd_to_mps = |v: f64| v * M_PER_KM / SECONDS_PER_DAY;
+        let es = self.earth_share;
         let mut out = SunMoon {
             r_sun_m: [0.0; 3],
             v_sun_mps: [0.0; 3],
@@ -307,11 +352,15 @@ impl De405 {
             v_moon_mps: [0.0; 3],
         };
         for i in 0..3 {
-            let r_earth_km = r_emb_km[i] - r_moon_km[i] * self.earth_share;
-            let v_earth_kmpd = v_emb_kmpd[i] - v_moon_kmpd[i] * self.earth_share;
-            out.r_sun_m[i] = (r_sun_bary_km[i] - r_earth_km) * M_PER_KM;
+            // Sun - Earth = Sun - EMB + Moon/(1+EMRAT) in double-double: the EMB term
+            // (~1.5e8 km) is cancelled without rounding, the result rounded once in metres.
+            let small_km = r_sun_hi[i] + r_moon_hi[i] * es; // |.| < 2e6 km, error < 1e-7 m
+            let (a, a_err) = two_sum(small_km, -r_emb_hi[i]);
+            let low = a_err - r_emb_lo[i] + r_sun_lo[i] + r_moon_lo[i] * es;
+            out.r_sun_m[i] = km_dd_to_m(a, low);
+            let v_earth_kmpd = v_emb_kmpd[i] - v_moon_kmpd[i] * es;
             out.v_sun_mps[i] = kmpd_to_mps(v_sun_bary_kmpd[i] - v_earth_kmpd);
-            out.r_moon_m[i] = r_moon_km[i] * M_PER_KM;
+            out.r_moon_m[i] = km_dd_to_m(r_moon_hi[i], r_moon_lo[i]);
             out.v_moon_mps[i] = kmpd_to_mps(v_moon_kmpd[i]);
         }
         Ok(out)
@@ -343,6 +392,26 @@ mod tests {
         println!("Clenshaw vs cos(n th): max |f err| = {max_f:e}, max rel |f' err| = {max_df:e}");
         assert!(max_f < 1e-13);
         assert!(max_df < 1e-12);
+    }
+
+    #[test]
+    fn error_free_transforms_are_exact() {
+        // Exact references from integers: (2^53 + 2) + 1 has the rounding error 1 (ties to
+        // even gives 2^53 + 4, error -1); (2^27 + 1)^2 = 2^54 + 2^28 + 1.
+        let (s, e) = two_sum(9_007_199_254_740_994.0, 1.0);
+        println!("two_sum: s = {s}, e = {e}");
+        assert_eq!((s, e), (9_007_199_254_740_996.0, -1.0));
+        let x = 134_217_729.0;
+        let (p, e) = two_prod(x, x);
+        println!("two_prod: p = {p}, e = {e}");
+        assert_eq!(p, 18_014_398_777_917_440.0);
+        assert_eq!(e, 1.0);
+        // (2^40 + 2^-12) km + 2^-13 km = 1099511627776000 + 0.244140625 + 0.1220703125 m,
+        // exactly representable sums of powers of two times 1000.
+        let m = km_dd_to_m(1_099_511_627_776.0 + 2f64.powi(-12), 2f64.powi(-13));
+        let want = 1_099_511_627_776_000.0 + 0.375; // nearest double (ulp 0.125) of ...0.3662
+        println!("km_dd_to_m: {m} m (want {want})");
+        assert_eq!(m, want);
     }
 
     /// A series equal to a known polynomial: 1 + 2 T1 + 3 T2 = 6 t^2 + 2 t - 2.
