@@ -4,7 +4,7 @@
 //! 2nd ed. (Springer 1993): the embedded pair and its error estimate (sec. II.10, "DOP853"),
 //! step-size control with safety factor 0.9 and step ratio limits [1/3, 6] (sec. II.4), the
 //! starting step heuristic (sec. II.4, "automatic selection of the initial step size") and the
-//! continuous extension of order 7 (sec. II.6). Coefficients: [`crate::dop853_tableau`].
+//! continuous extension of order 7 (sec. II.6). Coefficients: `src/dop853_tableau.rs`.
 //!
 //! Two levels of API:
 //! * [`dop853_integrate`]: integrate `t0 -> t_end`, calling `on_output` at every requested
@@ -37,9 +37,9 @@ pub struct Dop853Settings<const N: usize> {
     pub rtol: f64,
     /// Absolute tolerance, in the units of every state component (>= 0).
     pub atol: f64,
-    /// First step [s]; 0 = automatic (one extra derivative evaluation).
+    /// First step \[s\]; 0 = automatic (one extra derivative evaluation).
     pub h_init: f64,
-    /// Largest step magnitude [s]; 0 or infinite = |t_end - t0|.
+    /// Largest step magnitude \[s\]; 0 or infinite = |t_end - t0|.
     pub h_max: f64,
     /// Largest number of attempted (accepted + rejected) steps.
     pub max_steps: u64,
@@ -120,7 +120,7 @@ pub struct IntegrationStats<const N: usize> {
     pub t_end: f64,
     /// State at `t_end`.
     pub y_end: [f64; N],
-    /// Step size proposed for a continuation [s] (signed).
+    /// Step size proposed for a continuation \[s\] (signed).
     pub h_next: f64,
 }
 
@@ -270,7 +270,7 @@ impl<const N: usize> Dop853<N> {
         Ok(self.dir * (100.0 * h.abs()).min(h1).min(self.h_max))
     }
 
-    /// Current time [s].
+    /// Current time \[s\].
     pub fn t(&self) -> f64 {
         self.t
     }
@@ -285,7 +285,7 @@ impl<const N: usize> Dop853<N> {
         &self.fcur
     }
 
-    /// Step size that the next `step` will try first (signed) [s].
+    /// Step size that the next `step` will try first (signed) \[s\].
     pub fn h_next(&self) -> f64 {
         self.h
     }

@@ -13,7 +13,7 @@ use dyncomp_math::{cross, mat_vec, sub, Mat3, Vec3};
 pub type Quat = [f64; 4];
 
 /// Euler's equations for a rigid body: `w_dot = I^-1 (tau - w x I w)` with the full inertia
-/// tensor about the CM, all in body axes [rad/s^2] (Goldstein, Classical Mechanics, eq. 5.39).
+/// tensor about the CM, all in body axes \[rad/s^2\] (Goldstein, Classical Mechanics, eq. 5.39).
 #[inline]
 pub fn euler_rigid_body(inertia: &Mat3, inertia_inv: &Mat3, w: Vec3, torque: Vec3) -> Vec3 {
     let h_body = mat_vec(inertia, w);
@@ -152,7 +152,7 @@ pub fn quat_from_transform(t: &Mat3) -> Quat {
     }
 }
 
-/// Gravity-gradient torque about the CM in body axes [N m] from the gravity-gradient matrix
+/// Gravity-gradient torque about the CM in body axes \[N m\] from the gravity-gradient matrix
 /// `g_body = d a / d r` (symmetric, body axes, 1/s^2) and the inertia tensor about the CM
 /// (body axes): `tau_i = -eps_ijk (I G)_jk`, i.e. `tau = sum_m r x (G r)` with
 /// `sum_m r r^T = tr(I)/2 1 - I` (derived in docs/models/rigid_body.md); for a point-mass
