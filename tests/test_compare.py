@@ -368,3 +368,27 @@ def test_unset_t0_cells_are_excluded():
     cols = dict(b.columns)
     assert _blank_unset(cols, b) == 1 and np.isnan(cols["a_j2000_x_mps2"][0])
     assert compare_logs(a, b).passed
+
+
+def test_attitude_from_logged_euler_and_consistency_note():
+    a = kepler_log(GRID[:20], scenario="RUN_8A", rnp=False)
+    q = np.column_stack([a.columns.pop(f"q_j2000_body_{c}") for c in "sxyz"])
+    from dyncomp.compare.rotations import mat_to_euler, quat_to_mat
+
+    eul = mat_to_euler(quat_to_mat(q), "roll_pitch_yaw")
+    for k in range(3):
+        a.columns[f"euler_j2000_{k + 1}_rad"] = eul[:, k]
+    b = kepler_log(GRID[:20], scenario="RUN_8A", rnp=False)
+    res = compare_logs(a, b)
+    by = {r.id: r for r in res.results}
+    print(f"Euler-only log vs quaternion log: {by['attitude_j2000_rpy'].value:.2e} deg")
+    assert res.passed and by["attitude_j2000_rpy"].value < 1e-12
+    # a log whose quaternion and matrix disagree gets a note
+    c = kepler_log(GRID[:20], scenario="RUN_8A", rnp=False)
+    T = quat_to_mat(q)
+    for i in range(3):
+        for j in range(3):
+            c.columns[f"T_j2000_body_{i}{j}"] = T[:, i, j]
+    c.columns["q_j2000_body_s"] = c.columns["q_j2000_body_s"] * 0.999
+    res = compare_logs(b, c)
+    assert any("disagree" in n and n.startswith("B") for n in res.notes), res.notes

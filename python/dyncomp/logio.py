@@ -366,7 +366,8 @@ def _umask() -> int:
 
 def _tmp_in(folder: Path, suffix: str) -> Path:
     """A fresh temporary file in ``folder`` (same file system: os.replace is atomic), with the
-    permissions a normal open() would give."""
+    permissions a normal open() would give. Missing parent folders are created."""
+    folder.mkdir(parents=True, exist_ok=True)
     fd, name = tempfile.mkstemp(prefix=".dyncomp-", suffix=suffix, dir=folder)
     os.close(fd)
     os.chmod(name, 0o666 & ~_umask())

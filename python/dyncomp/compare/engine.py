@@ -30,8 +30,16 @@ from dyncomp.compare.criteria import (
     criteria_for_scenario,
     get_criteria_set,
 )
-from dyncomp.compare.metrics import META_METRICS, METRICS, NotComparable
+from dyncomp.compare.metrics import (
+    META_METRICS,
+    METRICS,
+    NotComparable,
+    attitude_consistency,
+)
 from dyncomp.logio import FederateLog
+
+#: a log whose quaternion and matrix disagree by more than this gets a note [rad]
+ATTITUDE_CONSISTENCY_RAD = 1e-9
 
 PASS, FAIL, NOT_COMPARABLE, INFO = "PASS", "FAIL", "NOT_COMPARABLE", "INFO"
 
@@ -243,6 +251,13 @@ def compare_logs(a: FederateLog, b: FederateLog, criteria: str = "AUTO") -> Comp
             f"ALIGNMENT: no common log times; {info['interpolated']} interpolated onto the other "
             f"log's times ({info['n_common']} rows)"
         )
+    for which, log in (("A", a), ("B", b)):
+        chk = attitude_consistency(log.columns)
+        if chk is not None and chk[0] > ATTITUDE_CONSISTENCY_RAD:
+            notes.append(
+                f"{which} ({log.source or log.label}): quaternion and T_j2000_body disagree by "
+                f"{np.degrees(chk[0]):.3g} deg at t = {chk[1]:g} s; the matrix is used"
+            )
     results = []
     if ca is not None:
         na, nb = _blank_unset(ca, a), _blank_unset(cb, b)

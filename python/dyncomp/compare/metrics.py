@@ -15,6 +15,7 @@ from dyncomp.compare.rotations import (
     AXIS_NAMES,
     SEQUENCE_AXES,
     SHORT_SEQUENCES,
+    euler_to_mat,
     lvlh_matrix,
     mat_to_euler,
     quat_to_mat,
@@ -157,7 +158,9 @@ def rnp_elements(ca, cb, ma, mb):
     return np.max(np.column_stack(series), axis=1), det
 
 
-def _attitude(c: Cols) -> np.ndarray | None:
+def _attitude(c: Cols, meta: dict | None = None) -> np.ndarray | None:
+    """J2000 -> body matrix: T_j2000_body, else from the quaternion, else from the logged
+    J2000 Euler angles and the sequence the metadata names."""
     T = _mat(c, "T_j2000_body")
     if T is not None:
         return T
@@ -165,12 +168,28 @@ def _attitude(c: Cols) -> np.ndarray | None:
     if all(n in c for n in names):
         q = np.column_stack([c[n] for n in names])
         return quat_to_mat(q / np.linalg.norm(q, axis=1)[:, None])
+    eul = [f"euler_j2000_{k}_rad" for k in (1, 2, 3)]
+    seq = ((meta or {}).get("euler_sequences") or {}).get("j2000")
+    if all(n in c for n in eul) and seq in SEQUENCE_AXES:
+        return euler_to_mat(np.column_stack([c[n] for n in eul]), seq)
     return None
 
 
-def _need_att(ca, cb):
-    Ta, Tb = _attitude(ca), _attitude(cb)
-    what = "T_j2000_body_* or q_j2000_body_*"
+def attitude_consistency(c: Cols) -> tuple[float, float] | None:
+    """Largest angle [rad] between a log's T_j2000_body and its quaternion, and its time."""
+    T = _mat(c, "T_j2000_body")
+    names = ["q_j2000_body_s", "q_j2000_body_x", "q_j2000_body_y", "q_j2000_body_z"]
+    if T is None or not all(n in c for n in names):
+        return None
+    q = np.column_stack([c[n] for n in names])
+    ang = rotation_angle(T, quat_to_mat(q / np.linalg.norm(q, axis=1)[:, None]))
+    k = int(np.argmax(ang))
+    return float(ang[k]), float(c["t_s"][k])
+
+
+def _need_att(ca, cb, ma=None, mb=None):
+    Ta, Tb = _attitude(ca, ma), _attitude(cb, mb)
+    what = "T_j2000_body_*, q_j2000_body_* or euler_j2000_*_rad"
     if Ta is None:
         raise _missing("A" if Tb is not None else "A and B", what)
     if Tb is None:
@@ -182,7 +201,7 @@ def euler_metric(frame: str, short_seq: str) -> Callable:
     seq = SHORT_SEQUENCES[short_seq]
 
     def f(ca, cb, ma, mb):
-        Ta, Tb = _need_att(ca, cb)
+        Ta, Tb = _need_att(ca, cb, ma, mb)
         if frame == "lvlh":
             r_a, r_b = _need_vec(ca, cb, "r_j2000", "m")
             v_a, v_b = _need_vec(ca, cb, "v_j2000", "mps")
@@ -204,7 +223,7 @@ def euler_metric(frame: str, short_seq: str) -> Callable:
 
 
 def rot_angle(ca, cb, ma, mb):
-    Ta, Tb = _need_att(ca, cb)
+    Ta, Tb = _need_att(ca, cb, ma, mb)
     return rotation_angle(Ta, Tb), {}
 
 
