@@ -12,6 +12,7 @@ import copy
 import csv
 import json
 import math
+from pathlib import Path
 
 import mpmath as mp
 import numpy as np
@@ -340,3 +341,114 @@ def test_config_errors_name_the_key():
     cfg["integrator"]["method"] = "euler"
     with pytest.raises(_core.DyncompError, match=r"integrator\.method"):
         run(cfg)
+
+
+def read_csv(path) -> dict[str, np.ndarray]:
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+@pytest.mark.parametrize("method", ["rk4_parity", "dop853"])
+def test_earth_orientation_columns_vs_jeod_run6b(shared, method):
+    """P, N, R, T_j2000_to_ecef, dpsi, deps, EqEq, GAST against JEOD's RUN_6B RNP log."""
+    ref = read_csv(shared / "reference" / "jeod" / "RUN_6B_log_Earth_RNP_ascii.csv")
+    cfg = typical(method=method)
+    cfg["rotation"] = False
+    out = run(cfg)
+    c = out["columns"]
+    t_sim = np.array(c["t_s"])
+    idx = np.searchsorted(t_sim, ref["t"])
+    assert np.all(t_sim[idx] == ref["t"])
+    errs = {}
+    for name, jeod, transposed in [
+        ("P", "P", True),
+        ("N", "N", True),
+        ("R", "R", True),
+        ("T_j2000_to_ecef", "Tpfix", False),
+    ]:
+        e = 0.0
+        for i in range(3):
+            for j in range(3):
+                ours = np.array(c[f"{name}_{i}{j}"])[idx]
+                theirs = ref[f"{jeod}{j}{i}"] if transposed else ref[f"{jeod}{i}{j}"]
+                e = max(e, np.abs(ours - theirs).max())
+        errs[name] = e
+    errs["dpsi"] = np.abs(np.array(c["dpsi_rad"])[idx] - ref["nut_lon"]).max()
+    errs["deps"] = np.abs(np.array(c["deps_rad"])[idx] - ref["nut_obl"]).max()
+    # JEOD logs the equation of the equinoxes in seconds of time: rad = s * 15 arcsec.
+    eqeq_ref = ref["eq_equi"] * 15.0 * math.pi / (180.0 * 3600.0)
+    errs["eqeq"] = np.abs(np.array(c["eqeq_rad"])[idx] - eqeq_ref).max()
+    dg = np.array(c["gast_rad"])[idx] - ref["theta_gast"]
+    errs["gast"] = np.abs((dg + math.pi) % (2 * math.pi) - math.pi).max()
+    print(f"{method} RNP vs JEOD RUN_6B: " + ", ".join(f"{k} {v:.3e}" for k, v in errs.items()))
+    # Paper's RNP criterion 1e-9. Parity mode: P, N, EqEq held 60 s as JEOD, GAST from JEOD's
+    # single-double GMST (measured 4.5e-12 rad off); exact mode: GAST at the instant (2.4e-10).
+    for k in ("P", "N", "dpsi", "deps", "eqeq"):
+        assert errs[k] <= 1e-12, k
+    for k in ("R", "T_j2000_to_ecef", "gast"):
+        assert errs[k] <= (1e-11 if method == "rk4_parity" else 1e-9), k
+
+
+def geodetic_consistency(out) -> float:
+    """Largest |ecef(lat, lon, alt) - r_ecef| [m] (the geodetic columns re-projected, WGS-84)."""
+    c = out["columns"]
+    a, f = 6378137.0, 1.0 / 298.257223563
+    e2 = f * (2 - f)
+    lat, lon, h = (np.array(c[k]) for k in ("lat_geodetic_rad", "lon_rad", "alt_geodetic_m"))
+    n = a / np.sqrt(1 - e2 * np.sin(lat) ** 2)
+    x = np.stack(
+        [
+            (n + h) * np.cos(lat) * np.cos(lon),
+            (n + h) * np.cos(lat) * np.sin(lon),
+            (n * (1 - e2) + h) * np.sin(lat),
+        ],
+        axis=1,
+    )
+    return np.linalg.norm(x - col3(out, "r_ecef", "_m"), axis=1).max()
+
+
+def field_case(shared, run_id: str, method: str) -> dict:
+    cfg = typical(method=method)
+    cfg["id"] = run_id
+    cfg["gravity"]["gradient"] = False
+    deg = 8 if run_id == "RUN_3B" else 4
+    cfg["gravity"]["field"] = {
+        "name": "GGM05C",
+        "path": str(shared / "data" / "gravity" / "GGM05C_8x8_truncated.gfc"),
+        "degree": deg,
+        "order": deg,
+    }
+    if run_id == "RUN_7A":
+        import de405
+
+        cfg["ephemeris_dir"] = str(Path(de405.__file__).parent)
+        cfg["gravity"]["sun"]["enabled"] = True
+        cfg["gravity"]["moon"]["enabled"] = True
+        cfg["mass"] = copy.deepcopy(SPHERE)
+        cfg["initial_state"]["r_j2000_m"] = [-4315967.74, 960356.20, 5167269.53]
+        cfg["initial_state"]["v_j2000_mps"] = [129.091037, -7491.513855, 1452.515654]
+    return cfg
+
+
+@pytest.mark.parametrize("method", ["rk4_parity", "dop853"])
+@pytest.mark.parametrize("run_id", ["RUN_3B", "RUN_7A"])
+def test_field_and_third_body_vs_jeod(shared, run_id, method):
+    """GGM05C 8x8 (RUN_3B) and 4x4 + DE405 Sun/Moon (RUN_7A) against JEOD's rows: 1e-3 m."""
+    ref = jeod_rows(shared, run_id)
+    out = run(field_case(shared, run_id, method))
+    t_sim = np.array(out["columns"]["t_s"])
+    idx = np.searchsorted(t_sim, ref["t"])
+    r = col3(out, "r_j2000", "_m")[idx]
+    r_ref = np.stack([ref["r_x"], ref["r_y"], ref["r_z"]], axis=1)
+    perr = np.linalg.norm(r - r_ref, axis=1).max()
+    a = col3(out, "a_j2000", "_mps2")[idx][1:]
+    a_ref = np.stack([ref["a_x"], ref["a_y"], ref["a_z"]], axis=1)[1:]
+    aerr = np.linalg.norm(a - a_ref, axis=1).max()
+    geo = geodetic_consistency(out)
+    print(
+        f"{run_id} {method}: max |dr| = {perr:.3e} m, max |da| (t > 0) = {aerr:.3e} m/s^2, "
+        f"geodetic re-projection {geo:.3e} m, stats {out['stats']}"
+    )
+    assert perr <= 1e-3
+    assert geo <= 1e-6

@@ -199,18 +199,6 @@ pub fn gravity_gradient_torque(g_body: &Mat3, inertia: &Mat3) -> Vec3 {
     ]
 }
 
-/// Third-body perturbation, direct minus indirect term: a = -mu d/|d|^3 + mu rho/|rho|^3 with
-/// d = vehicle - body, rho = Earth - body (SCENARIOS.md sec. 5).
-#[allow(dead_code)] // wired in with the ephemeris
-pub fn third_body_accel(mu: f64, r_vehicle: Vec3, r_body_geocentric: Vec3) -> Vec3 {
-    let d = sub(r_vehicle, r_body_geocentric);
-    let rho = scale(-1.0, r_body_geocentric);
-    add(
-        point_mass_accel(mu, d),
-        scale(-1.0, point_mass_accel(mu, rho)),
-    )
-}
-
 /// Euler's rigid-body equation: w_dot = I^-1 (tau - w x I w), body axes.
 pub fn euler_wdot(inertia: &Mat3, inertia_inv: &Mat3, w: Vec3, tau: Vec3) -> Vec3 {
     let h = mat_vec(inertia, w);

@@ -5,9 +5,13 @@
 //! transformation quaternion J2000->body, scalar first (6..10), body rate wrt inertial in
 //! body axes [rad/s] (10..13).
 
+use dyncomp_ephem::De405;
+use dyncomp_frames::{earth_orientation, EarthOrientation, ParityEarthOrientation};
+use dyncomp_gravity::{accel_third_body, accel_third_body_direct, SphericalHarmonics};
 use dyncomp_math::{
     add, mat_mul, mat_t_vec, mat_vec, norm, scale, sub, transpose, Mat3, Vec3, ZERO3,
 };
+use dyncomp_time::TimeModel;
 
 use crate::kernels::{
     euler_wdot, gravity_gradient_torque, point_mass_accel, point_mass_gradient, quat_rate,
@@ -66,8 +70,70 @@ pub struct Drag {
     pub wind_omega_radps: f64,
 }
 
+/// How the Earth orientation is formed at an evaluation.
+#[allow(clippy::large_enum_variant)] // one per run, never moved in the loop
+pub enum EarthMode {
+    /// JEOD parity: P, N, EqEq cached (refreshed by the loop every `rnp_update_interval_s`),
+    /// GAST from JEOD's GMST at every call.
+    Parity(ParityEarthOrientation),
+    /// Every quantity evaluated at the instant (IAU-76/80).
+    Exact,
+}
+
+/// Time scales and the Earth, Sun and Moon models of a run.
+pub struct Env {
+    pub time: TimeModel,
+    pub earth: EarthMode,
+    pub polar: Option<[f64; 2]>,
+    /// Spherical-harmonic Earth field (None: point mass).
+    pub field: Option<SphericalHarmonics>,
+    pub ephem: Option<De405>,
+    /// Gravitational parameters of the Sun and Moon when their perturbation is on.
+    pub mu_sun: Option<f64>,
+    pub mu_moon: Option<f64>,
+}
+
+/// Geocentric Sun and Moon positions [m], J2000.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SunMoonPos {
+    pub r_sun: Vec3,
+    pub r_moon: Vec3,
+}
+
+impl Env {
+    /// Earth orientation at simulation time `t_s` (parity cache or exact).
+    pub fn orientation(&self, t_s: f64) -> EarthOrientation {
+        match &self.earth {
+            EarthMode::Parity(p) => p.at_sim_time(&self.time, t_s),
+            EarthMode::Exact => {
+                earth_orientation(self.time.jd_tt(t_s), self.time.jd_ut1(t_s), self.polar)
+            }
+        }
+    }
+
+    /// Geocentric Sun and Moon from DE405 at TT (JEOD's ephemeris time argument).
+    pub fn sun_moon(&self, t_s: f64) -> Result<Option<SunMoonPos>, String> {
+        let Some(e) = &self.ephem else {
+            return Ok(None);
+        };
+        let jd = self.time.jd_tt(t_s);
+        let sm = e
+            .sun_moon_geocentric_j2000((jd.day, jd.frac))
+            .map_err(|e| e.to_string())?;
+        Ok(Some(SunMoonPos {
+            r_sun: sm.r_sun_m,
+            r_moon: sm.r_moon_m,
+        }))
+    }
+}
+
 /// Resolved, immutable physics of a run plus the evaluation counter.
 pub struct Model {
+    pub env: Env,
+    /// Third body by JEOD's direct-minus-indirect form (parity) instead of Battin's.
+    pub third_body_direct: bool,
+    /// First failure inside a derivative evaluation (reported by the loop).
+    pub failure: Option<String>,
     pub mu_earth: f64,
     pub mass_kg: f64,
     pub inertia: Mat3,
@@ -82,14 +148,43 @@ pub struct Model {
 impl Model {
     /// Translational and rotational state derivative (Newton's second law with point-mass Earth
     /// gravity, drag F = -1/2 rho |v_rel|^2 Cd A v_rel_hat, Euler's equation, quaternion kinematics).
-    pub fn eval(&mut self, _t_s: f64, y: &State, held: &Held) -> (State, Aux) {
+    pub fn eval(&mut self, t_s: f64, y: &State, held: &Held) -> (State, Aux) {
         self.evaluations += 1;
         let (r, v, q, w) = split(y);
         let t_j2000_body = quat_to_matrix(q);
         let t_body_struct = transpose(&self.t_struct_to_body);
 
-        let a_earth = point_mass_accel(self.mu_earth, r);
-        let a_3body = ZERO3;
+        let a_earth = match &self.env.field {
+            None => point_mass_accel(self.mu_earth, r),
+            Some(f) => {
+                // Field evaluated in the Earth-fixed frame of the current orientation.
+                let t_ecef = self.env.orientation(t_s).t_j2000_to_ecef;
+                mat_t_vec(&t_ecef, f.accel_ecef(mat_vec(&t_ecef, r)))
+            }
+        };
+        let mut a_3body = ZERO3;
+        if self.env.mu_sun.is_some() || self.env.mu_moon.is_some() {
+            match self.env.sun_moon(t_s) {
+                Ok(Some(sm)) => {
+                    let tb = if self.third_body_direct {
+                        accel_third_body_direct
+                    } else {
+                        accel_third_body
+                    };
+                    if let Some(mu) = self.env.mu_sun {
+                        a_3body = add(a_3body, tb(r, sm.r_sun, mu));
+                    }
+                    if let Some(mu) = self.env.mu_moon {
+                        a_3body = add(a_3body, tb(r, sm.r_moon, mu));
+                    }
+                }
+                Ok(None) => {}
+                Err(e) => {
+                    self.failure.get_or_insert(e);
+                    a_3body = [f64::NAN; 3];
+                }
+            }
+        }
 
         // Drag in J2000 with the co-rotating wind w = omega (-y, x, 0) (SCENARIOS.md sec. 7).
         let mut f_aero_j2000 = ZERO3;

@@ -1,15 +1,19 @@
 //! The simulation loop: initialisation from the contract, the two integrator modes and the log.
 
-use dyncomp_math::{inverse, mat_mul, transpose, Mat3, Vec3, ZERO3};
+use dyncomp_math::{inverse, mat_mul, mat_vec, transpose, Mat3, Vec3, ZERO3};
 
 use crate::config::ScenarioConfig;
 use crate::kernels::{
     euler_to_matrix, matrix_to_euler, matrix_to_quat, osculating_elements, quat_normalize,
     quat_to_matrix, t_j2000_to_lvlh, w_inertial_from_lvlh_rate, EulerSeq,
 };
-use crate::model::{split, Drag, Held, Model, State};
+use crate::model::{split, Drag, EarthMode, Env, Held, Model, State};
 use crate::{RunOutput, RunStats, SimError};
 use dyncomp_dynamics::{dop853_integrate, rk4_step, Dop853Settings};
+use dyncomp_ephem::De405;
+use dyncomp_frames::{check_ellipsoid, geodetic_from_ecef, ParityEarthOrientation};
+use dyncomp_gravity::{GravityField, SphericalHarmonics};
+use dyncomp_time::TimeModel;
 
 /// Column store of the log, in insertion order.
 #[derive(Default)]
@@ -83,6 +87,8 @@ struct Setup {
     seq_j2000: EulerSeq,
     constant_density: f64,
     n_log: usize,
+    r_eq_m: f64,
+    flattening_inv: f64,
 }
 
 /// Initial J2000->body matrix and inertial body rate of the contract (SCENARIOS.md 10.3, 10.4).
@@ -125,18 +131,7 @@ pub(crate) fn initial_attitude(cfg: &ScenarioConfig) -> Result<(Mat3, Vec3), Sim
 }
 
 fn setup(cfg: &ScenarioConfig) -> Result<Setup, SimError> {
-    if cfg.gravity.field.is_some() {
-        return Err(not_built(
-            cfg,
-            "spherical_harmonics (crate dyncomp_gravity)",
-        ));
-    }
-    if cfg.gravity.sun.enabled || cfg.gravity.moon.enabled {
-        return Err(not_built(
-            cfg,
-            "third_body with ephemeris_de405 (crate dyncomp_ephem)",
-        ));
-    }
+    let env = build_env(cfg)?;
     if !positive(cfg.gravity.mu_earth_m3ps2) {
         return Err(invalid(cfg, "gravity.mu_earth_m3ps2", "must be positive"));
     }
@@ -194,6 +189,9 @@ fn setup(cfg: &ScenarioConfig) -> Result<Setup, SimError> {
     ];
     Ok(Setup {
         model: Model {
+            env,
+            third_body_direct: cfg.integrator.method == "rk4_parity",
+            failure: None,
             mu_earth: cfg.gravity.mu_earth_m3ps2,
             mass_kg: m.mass_kg,
             inertia: m.inertia_body_kgm2,
@@ -210,7 +208,85 @@ fn setup(cfg: &ScenarioConfig) -> Result<Setup, SimError> {
         seq_j2000: seq(cfg, "euler_sequences.j2000", &cfg.euler_sequences.j2000)?,
         constant_density: cfg.drag.constant_density_kgpm3.unwrap_or(0.0),
         n_log,
+        r_eq_m: cfg.earth.r_eq_m,
+        flattening_inv: cfg.earth.flattening_inv,
     })
+}
+
+/// Time model, Earth orientation, gravity field and ephemeris of the contract.
+fn build_env(cfg: &ScenarioConfig) -> Result<Env, SimError> {
+    let tc = &cfg.time;
+    let time = TimeModel::try_new(
+        tc.epoch_utc_ymdhm,
+        tc.epoch_utc_sec,
+        tc.tai_minus_utc_s,
+        tc.ut1_minus_tai_s,
+        tc.tt_minus_tai_s,
+    )
+    .map_err(|e| invalid(cfg, "time", e.to_string()))?;
+    let polar = cfg.earth.polar_motion_rad;
+    let earth = if cfg.integrator.method == "rk4_parity" {
+        EarthMode::Parity(ParityEarthOrientation::new(time.jd_tt(0.0), polar))
+    } else {
+        EarthMode::Exact
+    };
+    check_ellipsoid(cfg.earth.r_eq_m, cfg.earth.flattening_inv)
+        .map_err(|e| invalid(cfg, "earth.flattening_inv", e.to_string()))?;
+    let field = match &cfg.gravity.field {
+        None => None,
+        Some(fc) => {
+            let gf = GravityField::from_gfc_file(&fc.path).map_err(|e| SimError::Data {
+                path: fc.path.clone(),
+                reason: e.to_string(),
+            })?;
+            let rel = |a: f64, b: f64| ((a - b) / b).abs();
+            if rel(gf.mu_m3ps2, cfg.gravity.mu_earth_m3ps2) > 1e-12
+                || rel(gf.r_ref_m, cfg.gravity.r_ref_m) > 1e-12
+            {
+                return Err(invalid(cfg, "gravity.mu_earth_m3ps2", format!(
+                    "field {} has mu {} m^3/s^2 and radius {} m; the scenario says {} and {}: they must agree",
+                    fc.name, gf.mu_m3ps2, gf.r_ref_m, cfg.gravity.mu_earth_m3ps2, cfg.gravity.r_ref_m)));
+            }
+            Some(
+                SphericalHarmonics::new(&gf, fc.degree, fc.order)
+                    .map_err(|e| invalid(cfg, "gravity.field.degree", e.to_string()))?,
+            )
+        }
+    };
+    let need_ephem = cfg.gravity.sun.enabled || cfg.gravity.moon.enabled;
+    let ephem = match &cfg.ephemeris_dir {
+        Some(dir) => Some(De405::from_dir(dir).map_err(|e| SimError::Data {
+            path: dir.clone(),
+            reason: e.to_string(),
+        })?),
+        None if need_ephem => {
+            return Err(invalid(
+                cfg,
+                "ephemeris_dir",
+                "Sun or Moon gravity is on but no DE405 directory is given",
+            ))
+        }
+        None => None,
+    };
+    let env = Env {
+        time,
+        earth,
+        polar,
+        field,
+        ephem,
+        mu_sun: cfg.gravity.sun.enabled.then_some(cfg.gravity.sun.mu_m3ps2),
+        mu_moon: cfg
+            .gravity
+            .moon
+            .enabled
+            .then_some(cfg.gravity.moon.mu_m3ps2),
+    };
+    if env.ephem.is_some() {
+        for t in [0.0, cfg.duration_s] {
+            env.sun_moon(t).map_err(|e| invalid(cfg, "time", e))?;
+        }
+    }
+    Ok(env)
 }
 
 /// The held quantities for a step (or segment) starting at `t`: wrenches active on [t_on, t_off).
@@ -277,6 +353,25 @@ fn log_row(s: &mut Setup, log: &mut Log, t: f64, y: &State) {
     log.put3("f_ext_struct", "_N", aux.f_ext_struct);
     log.put3("tau_ext_struct", "_Nm", aux.tau_ext_struct);
     log.put3("tau_gg_struct", "_Nm", aux.tau_gg_struct);
+    let eo = s.model.env.orientation(t);
+    let r_ecef = mat_vec(&eo.t_j2000_to_ecef, r);
+    log.put3("r_ecef", "_m", r_ecef);
+    let (lat, lon, alt) = geodetic_from_ecef(r_ecef, s.r_eq_m, s.flattening_inv);
+    log.put("alt_geodetic_m", alt);
+    log.put("lat_geodetic_rad", lat);
+    log.put("lon_rad", lon);
+    log.put_mat("P", &eo.p);
+    log.put_mat("N", &eo.n);
+    log.put_mat("R", &eo.r);
+    log.put_mat("T_j2000_to_ecef", &eo.t_j2000_to_ecef);
+    log.put("dpsi_rad", eo.dpsi);
+    log.put("deps_rad", eo.deps);
+    log.put("eqeq_rad", eo.eqeq);
+    log.put("gast_rad", eo.gast);
+    if let Ok(Some(sm)) = s.model.env.sun_moon(t) {
+        log.put3("r_sun_j2000", "_m", sm.r_sun);
+        log.put3("r_moon_j2000", "_m", sm.r_moon);
+    }
     log.end_row();
 }
 
@@ -324,6 +419,14 @@ fn run_rk4(
             }
         }
     }
+    let rnp_every = (cfg.earth.rnp_update_interval_s / dt).round() as usize;
+    if rnp_every == 0 || (rnp_every as f64 * dt - cfg.earth.rnp_update_interval_s).abs() > 1e-9 {
+        return Err(invalid(
+            cfg,
+            "earth.rnp_update_interval_s",
+            "must be a positive whole number of steps",
+        ));
+    }
     let mut y = s.y0;
     log_row(s, log, 0.0, &y);
     let total = s.n_log * per_log;
@@ -336,6 +439,21 @@ fn run_rk4(
         let qn = quat_normalize([y[6], y[7], y[8], y[9]]);
         y[6..10].copy_from_slice(&qn);
         stats.steps += 1;
+        if let Some(f) = s.model.failure.take() {
+            return Err(SimError::Integration {
+                scenario: cfg.id.clone(),
+                t_s: t,
+                reason: f,
+            });
+        }
+        // JEOD's 60-s low-rate job: P, N, EqEq refreshed at the start of the step (and before
+        // the log row) at every multiple of the update interval.
+        if (n + 1) % rnp_every == 0 {
+            let t1 = (n + 1) as f64 * dt;
+            if let EarthMode::Parity(p) = &mut s.model.env.earth {
+                p.update_slow(s.model.env.time.jd_tt(t1));
+            }
+        }
         if (n + 1) % per_log == 0 {
             let tl = (n + 1) as f64 * dt;
             check_finite(cfg, tl, &y)?;
@@ -453,58 +571,7 @@ pub fn run(cfg: &ScenarioConfig) -> Result<RunOutput, SimError> {
     }
     stats.derivative_evaluations = s.model.evaluations;
     let constants = constants(cfg);
-    let mut models = vec![
-        (
-            "gravity_earth".to_string(),
-            format!("point mass, mu = {:e} m^3/s^2", cfg.gravity.mu_earth_m3ps2),
-        ),
-        (
-            "integrator".to_string(),
-            format!("{} step {} s", cfg.integrator.method, cfg.integrator.step_s),
-        ),
-        (
-            "rotation".to_string(),
-            if cfg.rotation {
-                "propagated (quaternion normalised after each step)".into()
-            } else {
-                "held".into()
-            },
-        ),
-        (
-            "gravity_gradient_torque".to_string(),
-            if cfg.gravity_gradient_torque {
-                "point-mass Earth".into()
-            } else {
-                "off".into()
-            },
-        ),
-        (
-            "drag".to_string(),
-            if cfg.drag.enabled {
-                format!(
-                    "Cd {} A {} m^2 constant rho {:?}",
-                    cfg.drag.cd, cfg.drag.area_m2, cfg.drag.constant_density_kgpm3
-                )
-            } else {
-                "off".into()
-            },
-        ),
-        (
-            "wrenches".to_string(),
-            format!("{} scheduled, active on [t_on, t_off)", cfg.wrenches.len()),
-        ),
-    ];
-    if cfg.atmosphere.model == "met2" {
-        models.push((
-            "atmosphere".to_string(),
-            "MET not built yet: rho_kgpm3/temp_K omitted".into(),
-        ));
-    }
-    models.push((
-        "earth_orientation".to_string(),
-        "not built yet: r_ecef, geodetic and RNP columns omitted".into(),
-    ));
-    let _ = ZERO3;
+    let models = describe_models(cfg);
     Ok(RunOutput {
         columns: log.cols,
         constants_start: constants.clone(),
@@ -512,6 +579,106 @@ pub fn run(cfg: &ScenarioConfig) -> Result<RunOutput, SimError> {
         models,
         stats,
     })
+}
+
+/// What the run used, for the log metadata.
+fn describe_models(cfg: &ScenarioConfig) -> Vec<(String, String)> {
+    let parity = cfg.integrator.method == "rk4_parity";
+    let mut m: Vec<(String, String)> = Vec::new();
+    let mut put = |k: &str, v: String| m.push((k.to_string(), v));
+    put("gravity_earth", match &cfg.gravity.field {
+        None => format!("point mass, mu = {:e} m^3/s^2", cfg.gravity.mu_earth_m3ps2),
+        Some(f) => format!("{} {}x{} spherical harmonics ({}), mu = {:e} m^3/s^2, r_ref = {} m, Earth-fixed frame of earth_orientation",
+            f.name, f.degree, f.order, f.path, cfg.gravity.mu_earth_m3ps2, cfg.gravity.r_ref_m),
+    });
+    let tb = if parity {
+        "direct minus indirect (JEOD original method)"
+    } else {
+        "Battin f(q) form"
+    };
+    for (name, b) in [("sun", &cfg.gravity.sun), ("moon", &cfg.gravity.moon)] {
+        put(
+            &format!("third_body_{name}"),
+            if b.enabled {
+                format!(
+                    "point mass mu = {:e} m^3/s^2, DE405 at TT, {tb}",
+                    b.mu_m3ps2
+                )
+            } else {
+                "off".into()
+            },
+        );
+    }
+    put(
+        "ephemeris",
+        match &cfg.ephemeris_dir {
+            Some(d) => format!("DE405 ({d}), geocentric Sun and Moon at TT"),
+            None => "none".into(),
+        },
+    );
+    put(
+        "earth_orientation",
+        if parity {
+            format!("IAU-76/80 FK5, P N EqEq refreshed every {} s and at t = 0, GAST (JEOD GMST) at every evaluation; polar motion {:?}", cfg.earth.rnp_update_interval_s, cfg.earth.polar_motion_rad)
+        } else {
+            format!(
+                "IAU-76/80 FK5 exact at every evaluation; polar motion {:?}",
+                cfg.earth.polar_motion_rad
+            )
+        },
+    );
+    put(
+        "integrator",
+        if parity {
+            format!(
+                "rk4_parity: classical RK4, fixed step {} s, quaternion normalised after each step",
+                cfg.integrator.step_s
+            )
+        } else {
+            format!("dop853: rtol {:e}, atol {:e} m (v x1e-3/s, q x1e-7/m, w x1e-10/(m s)), dense output on the log grid, restarted at every wrench switch", cfg.integrator.rtol, cfg.integrator.atol)
+        },
+    );
+    put(
+        "rotation",
+        if cfg.rotation {
+            "propagated (Euler equations, left quaternion)".into()
+        } else {
+            "held at the initial attitude".into()
+        },
+    );
+    put(
+        "gravity_gradient_torque",
+        if cfg.gravity_gradient_torque {
+            "point-mass Earth gradient (JEOD gradient degree 0), body inertia".into()
+        } else {
+            "off".into()
+        },
+    );
+    put(
+        "drag",
+        if cfg.drag.enabled {
+            format!("F = -1/2 rho |v_rel|^2 Cd A v_rel_hat, Cd {}, A {} m^2, rho constant {:?} kg/m^3, wind omega {} rad/s about J2000 Z", cfg.drag.cd, cfg.drag.area_m2, cfg.drag.constant_density_kgpm3, cfg.drag.wind_omega_radps)
+        } else {
+            "off".into()
+        },
+    );
+    put(
+        "wrenches",
+        format!(
+            "{} scheduled (structural frame, force through CM), active on [t_on, t_off)",
+            cfg.wrenches.len()
+        ),
+    );
+    put(
+        "atmosphere",
+        if cfg.atmosphere.model == "met2" {
+            "MET V2.0 not wired in yet: rho_kgpm3 and temp_K omitted".into()
+        } else {
+            "none".into()
+        },
+    );
+    put("log_accelerations", "a_*, wdot, forces and torques at a log time t are those of the step starting at t (force active on [t, t + dt))".into());
+    m
 }
 
 /// The constants of test case 1 from the models in use.
