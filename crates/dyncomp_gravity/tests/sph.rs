@@ -243,3 +243,22 @@ fn timing_print_8x8() {
         acc[0].is_finite()
     );
 }
+
+#[test]
+fn degree_zero_truncation_is_the_point_mass() {
+    let f = GravityField::from_gfc_file(GGM05C).unwrap();
+    let sh = SphericalHarmonics::new(&f, 0, 0).unwrap();
+    let mut worst: f64 = 0.0;
+    for r in points() {
+        let (a, g) = sh.accel_and_gradient_ecef(r);
+        let want = accel_point_mass(r, f.mu_m3ps2);
+        let gw = gradient_point_mass(r, f.mu_m3ps2);
+        let gs = f.mu_m3ps2 / norm(r).powi(3);
+        worst = worst.max(diff(a, want) / norm(want));
+        for i in 0..3 {
+            worst = worst.max(diff(g[i], gw[i]) / gs);
+        }
+    }
+    println!("GGM05C truncated to 0x0 vs point mass (accel and gradient): max rel err {worst:.2e}");
+    assert!(worst < 1e-14);
+}
