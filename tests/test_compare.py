@@ -16,6 +16,7 @@ from dyncomp import DyncompInputError
 from dyncomp.compare import FAIL, INFO, NOT_COMPARABLE, PASS, compare_logs
 from dyncomp.compare.cli import main_compare
 from dyncomp.compare.criteria import load_criteria_sets
+from dyncomp.compare.metrics import META_METRICS, METRICS
 from dyncomp.compare.rotations import euler_to_mat, lvlh_matrix, mat_to_quat, passive_rot
 from dyncomp.importers import import_jeod_csv
 from dyncomp.logio import FederateLog, write_log
@@ -130,9 +131,7 @@ def test_criteria_data_covers_every_test_case():
     for k, s in sets.items():
         for c in s.criteria:
             assert c.kind in ("pass", "info")
-            assert any(c.quantity.startswith(q) for q in ("constants",)) or c.quantity in (
-                __import__("dyncomp.compare.metrics", fromlist=["METRICS"]).METRICS
-            ), (k, c.quantity)
+            assert c.quantity in METRICS or c.quantity in META_METRICS, (k, c.quantity)
     scen = [s for cs in sets.values() for s in cs.scenarios]
     assert len(scen) == len(set(scen)), "a scenario in two criteria sets"
     assert {"RUN_2", "RUN_6C", "RUN_10D", "FULL"} <= set(scen)
@@ -392,3 +391,15 @@ def test_attitude_from_logged_euler_and_consistency_note():
     c.columns["q_j2000_body_s"] = c.columns["q_j2000_body_s"] * 0.999
     res = compare_logs(b, c)
     assert any("disagree" in n and n.startswith("B") for n in res.notes), res.notes
+
+
+def test_result_json_is_strict():
+    """to_dict() must be strict JSON (no NaN), also with rows lacking data."""
+    a = kepler_log(GRID[:10], "RUN_7A", rnp=False)
+    b = kepler_log(GRID[:10], "RUN_7A", rnp=False)
+    b.meta["import"] = {"unset_at_t0": {"time_s": 0.0, "columns": list(b.columns)[1:4]}}
+    res = compare_logs(a, b)
+    text = json.dumps(res.to_dict(), allow_nan=False)
+    by = {r.id: r for r in res.results}
+    assert by["pos_j2000"].details["rows_without_data"] == 1
+    assert '"series": [null' in text

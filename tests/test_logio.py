@@ -137,7 +137,7 @@ CASES = {
         ["'r_j2000_z_m'", "missing", "position"],
     ),
     "missing_time": ("r_j2000_x_m,r_j2000_y_m,r_j2000_z_m\n1,2,3\n", ["'t_s'", "missing"]),
-    "garbage": ("\x00\x01\x02garbage\xff\n", ["NUL"]),
+    "garbage": (HEAD + _rows(2) + "\x00\x01\x02garbage\xff\n", ["row 3", "NUL"]),
     "empty": ("", ["empty"]),
 }
 
@@ -214,3 +214,15 @@ def test_bad_parquet(tmp_path: Path, capsys):
     pq.write_table(t, nm)
     with pytest.raises(DyncompInputError, match="no 'dyncomp' entry"):
         read_log(nm)
+
+
+def test_binary_garbage(tmp_path: Path, capsys):
+    p = tmp_path / "noise.csv"
+    p.write_bytes(bytes(range(256)) * 4)
+    sidecar_path(p).write_text(json.dumps(_meta()))
+    with pytest.raises(DyncompInputError) as ei:
+        read_log(p)
+    print(ei.value)
+    assert "noise.csv" in str(ei.value)
+    assert main_compare([str(p), str(p)]) == 2
+    assert "noise.csv" in capsys.readouterr().err

@@ -484,7 +484,9 @@ def _read_csv(path: Path) -> tuple[dict[str, np.ndarray], Any]:
     except UnicodeDecodeError as e:
         raise _err(path, f"not UTF-8 text (garbled or binary file?): {e}") from None
     if "\x00" in text:
-        raise _err(path, "contains NUL bytes (garbled or binary file)")
+        line = text[: text.index("\x00")].count("\n")
+        where = "header line" if line == 0 else f"row {line}"
+        raise _err(path, f"{where}: contains NUL bytes (garbled or binary file)")
     rows = list(csv.reader(text.splitlines()))
     if not rows or not rows[0]:
         raise _err(path, "empty file (no header line)")
@@ -501,9 +503,6 @@ def _read_csv(path: Path) -> tuple[dict[str, np.ndarray], Any]:
     data = rows[1:]
     while data and not any(c.strip() for c in data[-1]):
         data.pop()
-    if not text.endswith("\n") and data:
-        # the last line was cut: only acceptable if it is complete
-        pass
     ncol = len(header)
     values = np.empty((len(data), ncol), dtype=np.float64)
     for i, row in enumerate(data):

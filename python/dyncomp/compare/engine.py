@@ -113,7 +113,8 @@ class CriterionResult:
 
 
 def _finite_or_str(x):
-    if x is None:
+    """JSON-safe number: finite as is, ±inf as "inf"/"-inf", NaN as None."""
+    if x is None or math.isnan(x):
         return None
     return x if math.isfinite(x) else ("inf" if x > 0 else "-inf")
 
