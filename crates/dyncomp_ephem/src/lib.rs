@@ -13,6 +13,7 @@
 //! `../shared/spec/SCENARIOS.md` sec. 1), so the dates here are named `jd_tt`.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use dyncomp_math::Vec3;
 
@@ -143,10 +144,11 @@ fn km_dd_to_m(hi: f64, lo: f64) -> f64 {
     p + (e + lo * M_PER_KM)
 }
 
-/// Chebyshev coefficients of one body: `[n_sets][3][n_coeffs]`, C order, km.
+/// Chebyshev coefficients of one body: `[n_sets][3][n_coeffs]`, C order, km. Shared, so
+/// that cloning a [`De405`] is cheap.
 #[derive(Debug, Clone)]
 struct ChebBody {
-    coeffs: Vec<f64>,
+    coeffs: Arc<[f64]>,
     n_sets: usize,
     n_coeffs: usize,
     days_per_set: f64,
@@ -183,7 +185,7 @@ impl ChebBody {
             )));
         }
         Ok(ChebBody {
-            coeffs: a.data,
+            coeffs: a.data.into(),
             n_sets,
             n_coeffs,
             days_per_set,
@@ -222,6 +224,7 @@ impl ChebBody {
 }
 
 /// The DE405 Sun, Moon and Earth-Moon-barycentre coefficients with the header constants.
+/// Immutable after loading; `Clone` shares the coefficient arrays (`Send + Sync`).
 #[derive(Debug, Clone)]
 pub struct De405 {
     sun: ChebBody,
