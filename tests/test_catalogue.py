@@ -157,7 +157,7 @@ def test_engine_config_modes_and_units():
     ref = sc.to_engine_config("reference")["integrator"]
     par = sc.to_engine_config("reference-parity")["integrator"]
     print(ref, par)
-    assert ref == {"method": "dop853", "step_s": 60.0, "rtol": 1e-13, "atol": 1e-6}
+    assert ref == {"method": "dop853", "step_s": 60.0, "rtol": 1e-14, "atol": 1e-9}
     assert par["method"] == "rk4_parity" and par["step_s"] == 0.03125
     st = sc.to_engine_config("reference")["initial_state"]
     # RPY [0, 85, 1] deg and 0.01 deg/s, converted to radians independently here

@@ -51,15 +51,18 @@ MODEL_VOCABULARY = (
 
 MODES = ("reference", "reference-parity")
 
-# Integrator settings per mode. "reference": DOP853 with rtol 1e-13 — the local error bound on
-# the ~7e6 m position is then ~7e-7 m per step and the global error over 8 h stays well below
-# the tightest position criterion (1e-3 m, test cases 2, 4, 5); atol 1e-6 (in the state's m,
-# m/s units) only matters for components that pass through zero and keeps the step control from
-# chasing round-off there; step_s is only the initial step guess. "reference-parity": JEOD's
-# fixed-step classical RK4 at 32 Hz (SCENARIOS.md sec. 1); tolerances are not used by it.
+# Integrator settings per mode. "reference": DOP853. The engine reads atol in metres and scales
+# it per state component (crates/dyncomp_sim/src/run.rs: velocity x1e-3 /s, quaternion x1e-7 /m,
+# rate x1e-10 /(m s)). Measured on RUN_2 against closed-form Kepler over 28,800 s (max position
+# error): rtol 1e-13 / atol 1e-6 -> 2.9e-5 m; 1e-13 / 1e-9 -> 7.8e-6 m; 1e-14 / 1e-9 -> 4.4e-7 m
+# (435 steps, ~0.01 s). The reference must sit far below the tightest position criterion
+# (1e-3 m, test cases 2, 4, 5), so rtol 1e-14 (still ~45 ulp, no step-size collapse in any
+# scenario) and atol 1e-9 m are used. step_s is only the initial step guess.
+# "reference-parity": JEOD's fixed-step classical RK4 at 32 Hz (SCENARIOS.md sec. 1); its
+# tolerances are not used (kept valid for the contract).
 INTEGRATORS = {
-    "reference": {"method": "dop853", "step_s": 60.0, "rtol": 1e-13, "atol": 1e-6},
-    "reference-parity": {"method": "rk4_parity", "step_s": 0.03125, "rtol": 1e-13, "atol": 1e-6},
+    "reference": {"method": "dop853", "step_s": 60.0, "rtol": 1e-14, "atol": 1e-9},
+    "reference-parity": {"method": "rk4_parity", "step_s": 0.03125, "rtol": 1e-14, "atol": 1e-9},
 }
 
 # ---------------------------------------------------------------------------------------------
