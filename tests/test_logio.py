@@ -226,3 +226,17 @@ def test_binary_garbage(tmp_path: Path, capsys):
     assert "noise.csv" in str(ei.value)
     assert main_compare([str(p), str(p)]) == 2
     assert "noise.csv" in capsys.readouterr().err
+
+
+def test_scalar_lists_may_be_partial_but_vectors_not(tmp_path: Path):
+    n = 3
+    log = FederateLog(
+        columns={"t_s": np.arange(n) * 60.0, "inc_rad": np.ones(n), "gast_rad": np.ones(n)},
+        meta=_meta(),
+    )
+    p = tmp_path / "partial.parquet"
+    write_log(log, p)
+    assert set(read_log(p).columns) == {"t_s", "inc_rad", "gast_rad"}
+    log.columns["T_j2000_body_00"] = np.ones(n)
+    with pytest.raises(DyncompInputError, match="'T_j2000_body_01': missing"):
+        write_log(log, p)

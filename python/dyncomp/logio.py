@@ -117,6 +117,8 @@ for _name, (_g, _u, _f) in COLUMNS.items():
     if _u != "1":
         _STEMS[_name.rsplit("_", 1)[0]] = _name
 
+_COMPOUND = re.compile(r"_[xyz]_|_\d\d$|^q_j2000_body_|^euler_")
+
 #: extras: any column starting with this prefix is carried through unvalidated by name
 EXTRA_PREFIX = "x_"
 
@@ -330,8 +332,11 @@ def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>")
             f"row {i + 1}, column 't_s': {kind} time {float(t[i])!r} s after {float(t[i - 1])!r} s "
             "(rows must be strictly increasing in time)",
         )
-    # group completeness: a vector/matrix group is all or nothing
+    # completeness: a vector, matrix, quaternion or Euler triple is all or nothing (scalar
+    # lists such as the orbital elements may be logged in part)
     for group, names, _unit, _frame in SCHEMA_GROUPS:
+        if not all(_COMPOUND.search(n) for n in names):
+            continue
         present = [c for c in names if c in columns]
         if present and len(present) != len(names):
             miss = [c for c in names if c not in columns]
