@@ -724,7 +724,7 @@ def resolve_file(path: Path, fragment_dir: Path = FRAGMENT_DIR) -> Scenario:
             raise fail(orbit_path, f"{use['orbit']}.period_s", "must be > 0")
         r, v, _a = _circular_state(mu, orbit["period_s"], plane["r_j2000_m"], plane["v_j2000_mps"])
         derivation = (
-            f"circular, period {orbit['period_s']} s with mu {mu} m^3/s^2 ({use['gravity_field']}), "
+            f"circular, period {orbit['period_s']:g} s with mu {mu:.12g} m^3/s^2 ({use['gravity_field']}), "
             f"in the plane of '{orbit['plane_of']}', starting on its initial radius direction"
         )
     else:
