@@ -417,6 +417,12 @@ mod tests {
         assert_eq!(m, want);
     }
 
+    #[test]
+    fn de405_is_send_sync_clone() {
+        fn check<T: Send + Sync + Clone>() {}
+        check::<De405>();
+    }
+
     /// A series equal to a known polynomial: 1 + 2 T1 + 3 T2 = 6 t^2 + 2 t - 2.
     #[test]
     fn clenshaw_matches_a_polynomial() {
