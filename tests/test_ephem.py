@@ -242,3 +242,24 @@ def test_missing_or_garbled_files_name_the_file(tmp_path, victim: str) -> None:
     with pytest.raises(core.DyncompError, match=victim.replace(".", r"\.")) as e_garbled:
         core.de405_sun_moon(str(garbled), JD_EPOCH, 0.0)
     print(f"missing: {e_missing.value}\ngarbled: {e_garbled.value}")
+
+
+def test_date_parts_broadcast(eph: Ephemeris) -> None:
+    jd1 = JD_EPOCH + np.arange(5.0)
+    frac = 0.375
+    a = _ours(jd1, np.full(5, frac))
+    b = _ours(jd1, frac)  # scalar small part broadcasts
+    c = _ours(np.float64(JD_EPOCH), frac + np.arange(5.0))  # scalar big part broadcasts
+    ref = _jplephem_geocentric(eph, jd1, np.full(5, frac))
+    e_ref = float(np.max(np.abs(a["r_moon_m"].astype(np.longdouble) - ref["r_moon_m"])))
+    d_bc = max(float(np.max(np.abs(a[k] - b[k]))) for k in a)
+    d_split = max(float(np.max(np.abs(a[k] - c[k]))) for k in a)
+    print(
+        f"broadcast: Moon vs jplephem {e_ref:.3e} m; array/scalar {d_bc:.3e}; resplit {d_split:.3e}"
+    )
+    assert e_ref <= 1e-6
+    assert d_bc == 0.0
+    # (jd, 0.375 + k) vs (jd + k, 0.375): same instant, offsets equal to ~1e-15 day.
+    assert float(np.max(np.abs(a["r_sun_m"] - c["r_sun_m"]))) <= 1e-4
+    with pytest.raises(ValueError, match="5 dates but jd_tt2 has 3"):
+        core.de405_sun_moon(DE405_DIR, jd1, np.zeros(3))
