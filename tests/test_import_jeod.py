@@ -185,3 +185,24 @@ def test_import_cli(shared: Path, tmp_path: Path, capsys):
     print(err.strip())
     assert "bad.csv" in err and "row 1" in err and "'q_s'" in err
     assert main_import(["jeod-csv", str(bad)]) == 2  # usage: --scenario and --out missing
+
+
+def test_t0_derivative_zeros_are_flagged(shared: Path, tmp_path: Path):
+    """COLUMNS.md: JEOD may log derivatives at t = 0 before computing them (zeros)."""
+    d = _jeod(shared)
+    src = d / "RUN_7A_log_state_ASCII.csv"
+    clean = import_jeod_csv(src, "RUN_7A")
+    assert clean.meta["import"]["unset_at_t0"]["columns"] == []
+    lines = src.read_text().splitlines()
+    head = lines[0].split(",")
+    row0 = lines[1].split(",")
+    for name in ("a_x", "a_y", "a_z"):
+        row0[head.index(name)] = "0"
+    p = tmp_path / "RUN_7A_log_state_ASCII.csv"
+    p.write_text("\n".join([lines[0], ",".join(row0), *lines[2:]]) + "\n")
+    log = import_jeod_csv(p, "RUN_7A")
+    flagged = log.meta["import"]["unset_at_t0"]["columns"]
+    print(f"flagged at t = 0: {flagged}")
+    assert flagged == ["a_j2000_x_mps2", "a_j2000_y_mps2", "a_j2000_z_mps2"]
+    assert log.columns["a_j2000_x_mps2"][0] == 0.0  # row kept
+    assert any("unset_at_t0" in c for c in log.meta["import"]["conversions"])

@@ -210,15 +210,28 @@ def import_jeod_csv(path: str | Path, scenario: str, kind: str | None = None) ->
         conv.append("T_parent_this kept as T_j2000_body (v_body = T v_inertial)")
         t0_zero = []
         if len(cols["t_s"]) > 1 and cols["t_s"][0] == 0.0:
+            # a derivative component that is exactly 0 at t = 0 but not at the next row was
+            # logged before JEOD computed it (COLUMNS.md); a group all zero at t = 0 is
+            # flagged whole
             for jeod_name, names in _DERIV_GROUPS.items():
                 at0 = np.array([cols[n][0] for n in names])
                 nxt = np.array([cols[n][1] for n in names])
                 if np.all(at0 == 0.0) and np.any(nxt != 0.0):
-                    t0_zero.extend(names)
+                    bad = list(names)
+                else:
+                    bad = [n for n, a0, a1 in zip(names, at0, nxt, strict=True) if a0 == 0 != a1]
+                if bad:
+                    t0_zero.extend(bad)
                     conv.append(
-                        f"{jeod_name} is all zero at t = 0 (JEOD logs derivatives before "
-                        "computing them): row kept, flagged in import.unset_at_t0"
+                        f"{jeod_name}: {', '.join(bad)} zero at t = 0 but not at the next row "
+                        "(JEOD logs derivatives before computing them): row kept, cells "
+                        "flagged in import.unset_at_t0 (the comparison skips them)"
                     )
+            if not t0_zero:
+                conv.append(
+                    "t = 0 derivative row checked (trans_accel, non_grav_accel, rot_accel): no "
+                    "component is zero at t = 0 while non-zero at the next row; nothing flagged"
+                )
         meta["import"]["unset_at_t0"] = {"time_s": 0.0, "columns": t0_zero}
     elif kind == "aero":
         for src, dst in _AERO_MAP.items():

@@ -169,11 +169,15 @@ def _plot_png(c, title: str) -> bytes:
     y = c.series
     per_axis = c.details.get("per_axis_series_rad")
     scale = {"deg": math.pi / 180.0}.get(c.unit, 1.0)
+    # break the line across gaps in the log (e.g. JEOD's windows of rows)
+    brk = np.flatnonzero(np.diff(t) > 1.5 * np.median(np.diff(t))) + 1 if t.size > 2 else []
+    tp = np.insert(t, brk, np.nan)
     if per_axis:
         for name, s in per_axis.items():
-            ax.plot(t, np.asarray(s) / scale, ".-", ms=3, lw=0.8, label=name)
+            sp = np.insert(np.asarray(s, dtype=float) / scale, brk, np.nan)
+            ax.plot(tp, sp, ".-", ms=3, lw=0.8, label=name)
     else:
-        ax.plot(t, y, ".-", ms=3, lw=0.8, label="|A - B|")
+        ax.plot(tp, np.insert(y, brk, np.nan), ".-", ms=3, lw=0.8, label="|A - B|")
     if c.tolerance is not None:
         ax.axhline(c.tolerance, color="r", ls="--", lw=1, label=f"tolerance {c.tolerance:g}")
     pos = y[np.isfinite(y) & (y > 0)]
