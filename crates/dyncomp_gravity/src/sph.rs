@@ -44,11 +44,9 @@ pub struct SphericalHarmonics {
     col_off: Vec<usize>,
     /// Sectoral factor s_m.
     sect: Vec<f64>,
-    /// Vertical recursion factors a_nm, b_nm per target.
-    rec_a: Vec<f64>,
-    rec_b: Vec<f64>,
-    /// Per target (e_r, e_i) coefficients: [ax_r, ax_i, ay_r, ay_i, az_r, az_i].
-    acc: Vec<[f64; 6]>,
+    /// Per target: vertical recursion factors a_nm, b_nm, then the (e_r, e_i) coefficients
+    /// [ax_r, ax_i, ay_r, ay_i, az_r, az_i].
+    acc: Vec<[f64; 8]>,
     /// Per target: [Re d++ (r, i), Im d++ (r, i), Re dz+ (r, i), Im dz+ (r, i), dzz (r, i)].
     grad: Vec<[f64; 10]>,
 }
@@ -204,11 +202,11 @@ impl SphericalHarmonics {
                 zz[idx(n + 2, m)] += cb.scale(dz * f_dz(n + 1, m));
             }
         }
-        let mut acc = vec![[0.0; 6]; len];
+        let mut acc = vec![[0.0; 8]; len];
         let mut grad = vec![[0.0; 10]; len];
         for k in 0..len {
             let p = plus.real_coeffs(k);
-            acc[k] = [p[0], p[1], p[2], p[3], z[k].0, -z[k].1];
+            acc[k] = [rec_a[k], rec_b[k], p[0], p[1], p[2], p[3], z[k].0, -z[k].1];
             let a = pp.real_coeffs(k);
             let b = zp.real_coeffs(k);
             grad[k] = [
@@ -224,8 +222,6 @@ impl SphericalHarmonics {
             mt,
             col_off,
             sect,
-            rec_a,
-            rec_b,
             acc,
             grad,
         })
@@ -285,26 +281,21 @@ impl SphericalHarmonics {
             let base = self.col_off[m];
             let acc = &self.acc[base..base + (nmax - m + 1)];
             let grad = &self.grad[base..base + (nmax - m + 1)];
-            let ra = &self.rec_a[base..base + (nmax - m + 1)];
-            let rb = &self.rec_b[base..base + (nmax - m + 1)];
             let mut p = (0.0f64, 0.0f64); // E_{n-1,m}
             let mut pp = (0.0f64, 0.0f64); // E_{n-2,m}
-            for j in 0..=(nmax - m) {
-                let e = if j == 0 {
-                    sec
-                } else {
-                    let a = ra[j] * zh;
-                    let b = rb[j] * rho2;
-                    (a * p.0 - b * pp.0, a * p.1 - b * pp.1)
-                };
+            let mut e = sec;
+            for (j, (c, g)) in acc.iter().zip(grad).enumerate() {
+                if j > 0 {
+                    let a = c[0] * zh;
+                    let b = c[1] * rho2;
+                    e = (a * p.0 - b * pp.0, a * p.1 - b * pp.1);
+                }
                 pp = p;
                 p = e;
-                let c = &acc[j];
-                sa[0] += c[0] * e.0 + c[1] * e.1;
-                sa[1] += c[2] * e.0 + c[3] * e.1;
-                sa[2] += c[4] * e.0 + c[5] * e.1;
+                sa[0] += c[2] * e.0 + c[3] * e.1;
+                sa[1] += c[4] * e.0 + c[5] * e.1;
+                sa[2] += c[6] * e.0 + c[7] * e.1;
                 if GRAD {
-                    let g = &grad[j];
                     for q in 0..5 {
                         sg[q] += g[2 * q] * e.0 + g[2 * q + 1] * e.1;
                     }
