@@ -218,7 +218,7 @@ pub fn met_atmosphere_with(inp: &MetInputs, opt: MetOptions) -> Result<MetOutput
 
 /// Temperature profile T(z) [K] for altitude `alt_km` given T_inf (TM eqs. 11, 12, 14-18).
 pub fn met_temperature_profile_k(alt_km: f64, t_inf_k: f64) -> f64 {
-    temperature_k(alt_km, t_inf_k, inflection_temperature_k(t_inf_k))
+    Profile::new(t_inf_k, MetFlavor::TmV2).temp(alt_km)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -410,18 +410,44 @@ fn inflection_temperature_k(t_inf: f64) -> f64 {
     444.3807 + 0.02385 * t_inf - 392.8292 * (-0.0021357 * t_inf).exp()
 }
 
-/// T(z): quartic below 125 km (TM eqs. 12, 14-17), arctangent above (TM eq. 18).
-fn temperature_k(z: f64, t_inf: f64, t_x: f64) -> f64 {
-    let dz = z - ZX;
-    let dtx = t_x - T90;
-    let g_x = 1.9 * dtx / 35.0; // eq. 14, the gradient at z_x
-    if dz <= 0.0 {
-        let dz2 = dz * dz;
-        t_x + g_x * dz - 1.7 * dtx / 42875.0 * dz2 * dz - 0.8 * dtx / 1_500_625.0 * dz2 * dz2
-    } else {
-        let a = 2.0 * (t_inf - t_x) / PI;
-        let arg = g_x * dz * (1.0 + 4.5e-6 * dz * dz * dz.sqrt());
-        t_x + a * arg.atan2(a)
+/// Temperature profile parameters for one T_inf (TM eqs. 11, 14-18).
+#[derive(Clone, Copy)]
+struct Profile {
+    t_inf: f64,
+    /// Inflection-point temperature T_x (eq. 11).
+    t_x: f64,
+    /// G_x / (T_x - T90) = 1.9/35 per km (eq. 14); JEOD rounds it to 0.054285714.
+    k1: f64,
+}
+
+impl Profile {
+    fn new(t_inf: f64, flavor: MetFlavor) -> Self {
+        let k1 = match flavor {
+            MetFlavor::Jeod => 0.054285714,
+            MetFlavor::TmV2 => 1.9 / 35.0,
+        };
+        Profile {
+            t_inf,
+            t_x: inflection_temperature_k(t_inf),
+            k1,
+        }
+    }
+
+    /// T(z): quartic below 125 km (TM eqs. 12, 14-17), arctangent above (TM eq. 18).
+    fn temp(&self, z: f64) -> f64 {
+        let dz = z - ZX;
+        let dtx = self.t_x - T90;
+        let g_x = self.k1 * dtx; // eq. 14, the gradient at z_x
+        if dz <= 0.0 {
+            let dz2 = dz * dz;
+            self.t_x + g_x * dz
+                - 1.7 * dtx / 42875.0 * dz2 * dz
+                - 0.8 * dtx / 1_500_625.0 * dz2 * dz2
+        } else {
+            let a = 2.0 * (self.t_inf - self.t_x) / PI;
+            let arg = g_x * dz * (1.0 + 4.5e-6 * dz * dz * dz.sqrt());
+            self.t_x + a * arg.atan2(a)
+        }
     }
 }
 
@@ -443,9 +469,9 @@ fn gravity_mps2(z: f64) -> f64 {
 
 /// Integral of [M(z)] g(z)/T(z) dz' from cell boundary `CELL_Z[k0]` to `z_end` by the MET
 /// program's cell-wise Gauss-Legendre quadrature (TM sec. 3.1.1), in kg kmol^-1 m s^-2 K^-1 km.
-fn integrate_g_over_t(k0: usize, z_end: f64, t_inf: f64, t_x: f64, with_m: bool) -> f64 {
+fn integrate_g_over_t(k0: usize, z_end: f64, prof: &Profile, with_m: bool) -> f64 {
     let f = |z: f64| {
-        let v = gravity_mps2(z) / temperature_k(z, t_inf, t_x);
+        let v = gravity_mps2(z) / prof.temp(z);
         if with_m {
             v * mol_weight_low(z)
         } else {
@@ -492,14 +518,14 @@ fn integrate_g_over_t(k0: usize, z_end: f64, t_inf: f64, t_x: f64, with_m: bool)
 /// seasonal-latitudinal corrections (TM eqs. 1-10, 26-31, 41-45).
 fn jacchia(z: f64, lat: f64, t_inf: f64, sun: &SolarAngles, flavor: MetFlavor) -> MetOutput {
     let jeod = flavor == MetFlavor::Jeod;
-    let t_x = inflection_temperature_k(t_inf);
-    let t_z = temperature_k(z, t_inf, t_x);
+    let prof = Profile::new(t_inf, flavor);
+    let t_z = prof.temp(z);
 
     // Barometric equation to min(z, 105 km) (eq. 1), km -> m in the exponent.
     let z1 = z.min(105.0);
-    let t1 = temperature_k(z1, t_inf, t_x);
+    let t1 = prof.temp(z1);
     let m1 = mol_weight_low(z1);
-    let i1 = integrate_g_over_t(0, z1, t_inf, t_x, true) * 1000.0 / R_GAS;
+    let i1 = integrate_g_over_t(0, z1, &prof, true) * 1000.0 / R_GAS;
     let rho1 = RHO_T_OVER_M_90 * m1 / t1 * (-i1).exp();
 
     // Partition functions at z1 (eqs. 2-4).
@@ -520,7 +546,7 @@ fn jacchia(z: f64, lat: f64, t_inf: f64, sun: &SolarAngles, flavor: MetFlavor) -
     let mut m_mean = m1;
     if z > 105.0 {
         // Diffusion equation from 105 km (eq. 5).
-        let i2 = integrate_g_over_t(1, z, t_inf, t_x, false) * 1000.0 / R_GAS;
+        let i2 = integrate_g_over_t(1, z, &prof, false) * 1000.0 / R_GAS;
         let ratio = t1 / t_z;
         for (k, nk) in n.iter_mut().enumerate().take(5) {
             *nk *= ratio * (-SPECIES_M[k] * i2).exp();
@@ -528,10 +554,10 @@ fn jacchia(z: f64, lat: f64, t_inf: f64, sun: &SolarAngles, flavor: MetFlavor) -
         n[4] *= ratio.powf(ALPHA_HE);
         if z > 500.0 {
             // Hydrogen from 500 km (eq. 6): JEOD and the program use T(500 km), the TM text T_inf.
-            let t500 = temperature_k(500.0, t_inf, t_x);
+            let t500 = prof.temp(500.0);
             let lt = if jeod { t500 } else { t_inf }.log10();
             let n500 = 10f64.powf(79.13 - 39.40 * lt + 5.5 * lt * lt); // cm^-3 -> m^-3: +6
-            let i3 = integrate_g_over_t(6, z, t_inf, t_x, false) * 1000.0 / R_GAS;
+            let i3 = integrate_g_over_t(6, z, &prof, false) * 1000.0 / R_GAS;
             n[5] = n500 * (t500 / t_z) * (-SPECIES_M[5] * i3).exp();
         }
         if jeod {

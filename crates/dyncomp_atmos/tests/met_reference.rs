@@ -62,8 +62,10 @@ fn jeod_verification_tables_every_row() {
             tr = tr.max(rel_rho);
             ta = ta.max(abs_rho);
             tt = tt.max(rel_t);
+            // Required: 1e-6 relative and 1e-13 kg/m3 on density, 1e-6 on temperature. The
+            // JEOD flavour reproduces JEOD's arithmetic, so hold it 100x tighter.
             assert!(
-                rel_rho <= 1e-6 && abs_rho <= 1e-13 && rel_t <= 1e-6,
+                rel_rho <= 1e-8 && abs_rho <= 1e-13 && rel_t <= 1e-8,
                 "{name} t={} alt={} lat={}: rho {} vs {} (rel {rel_rho:e}), T {} vs {} (rel {rel_t:e})",
                 r[0],
                 r[3],
