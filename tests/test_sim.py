@@ -452,3 +452,65 @@ def test_field_and_third_body_vs_jeod(shared, run_id, method):
     )
     assert perr <= 1e-3
     assert geo <= 1e-6
+
+
+def drag_case(run_id: str, method: str) -> dict:
+    """RUN_6B (MET density drag) / RUN_6A (constant density): 1-kg sphere, elliptical orbit."""
+    cfg = typical(method=method)
+    cfg["id"] = run_id
+    cfg["mass"] = copy.deepcopy(SPHERE)
+    cfg["atmosphere"]["model"] = "met2"
+    cfg["drag"]["enabled"] = True
+    if run_id == "RUN_6A":
+        cfg["drag"]["constant_density_kgpm3"] = 1.4e-12
+    cfg["initial_state"]["r_j2000_m"] = [-4315967.74, 960356.20, 5167269.53]
+    cfg["initial_state"]["v_j2000_mps"] = [129.091037, -7491.513855, 1452.515654]
+    return cfg
+
+
+@pytest.mark.parametrize("method", ["rk4_parity", "dop853"])
+def test_met_drag_vs_jeod_run6b(shared, method):
+    """MET density at the vehicle and the drag-perturbed trajectory against JEOD's RUN_6B."""
+    aero = read_csv(shared / "reference" / "jeod" / "RUN_6B_log_aero.csv")
+    state = jeod_rows(shared, "RUN_6B")
+    out = run(drag_case("RUN_6B", method))
+    c = out["columns"]
+    t_sim = np.array(c["t_s"])
+    ia = np.searchsorted(t_sim, aero["t"])
+    assert np.all(t_sim[ia] == aero["t"])
+    rho = np.array(c["rho_kgpm3"])[ia]
+    rho_rel = np.abs(rho / aero["rho"] - 1).max()
+    fa = col3(out, "f_aero_struct", "_N")[ia]
+    fa_ref = np.stack([aero["Faero_x"], aero["Faero_y"], aero["Faero_z"]], axis=1)
+    fmag_rel = np.abs(np.linalg.norm(fa, axis=1) / np.linalg.norm(fa_ref, axis=1) - 1).max()
+    iss = np.searchsorted(t_sim, state["t"])
+    r = col3(out, "r_j2000", "_m")[iss]
+    r_ref = np.stack([state["r_x"], state["r_y"], state["r_z"]], axis=1)
+    perr = np.linalg.norm(r - r_ref, axis=1).max()
+    ng = col3(out, "a_nongrav_j2000", "_mps2")[iss][1:]
+    ng_ref = np.stack([state["ng_x"], state["ng_y"], state["ng_z"]], axis=1)[1:]
+    ng_rel = (np.linalg.norm(ng - ng_ref, axis=1) / np.linalg.norm(ng_ref, axis=1)).max()
+    print(
+        f"RUN_6B {method}: max |rho/rho_jeod - 1| = {rho_rel:.3e}, max ||F_aero|/|F_jeod| - 1| = {fmag_rel:.3e}, "
+        f"max |dr| = {perr:.3e} m, max |d a_nongrav|/|a_nongrav| = {ng_rel:.3e}"
+    )
+    assert rho_rel <= 1e-6
+    # rk4_parity holds MET for the step as JEOD does: 1e-3 m. dop853 evaluates MET at every
+    # evaluation (continuous-time drag), which departs from JEOD's step-held density by ~6e-3 m
+    # over 8 h: bound by the paper's test-6 criterion, 0.1 m (shared/spec/CRITERIA.md).
+    # The aero force differs by ~5e-5 because JEOD logs the force of the last RK4 stage of the
+    # step ending at t (density of t - dt), dyncomp the force of the step starting at t.
+    assert perr <= (1e-3 if method == "rk4_parity" else 0.1)
+
+
+def test_constant_density_drag_matches_hand_formula():
+    """RUN_6A-like: at every log row, a_nongrav = -1/2 rho |v_rel| v_rel Cd A / m (rho 1.4e-12)."""
+    out = run(drag_case("RUN_6A", "rk4_parity") | {"duration_s": 600.0})
+    r = col3(out, "r_j2000", "_m")
+    v = col3(out, "v_j2000", "_mps")
+    w = 7.292115146706388e-5
+    v_rel = v - np.stack([-w * r[:, 1], w * r[:, 0], np.zeros(len(r))], axis=1)
+    a = -0.5 * 1.4e-12 * np.linalg.norm(v_rel, axis=1)[:, None] * v_rel * 0.02 * 1.0 / 1.0
+    err = np.abs(col3(out, "a_nongrav_j2000", "_mps2") - a).max() / np.abs(a).max()
+    print(f"constant-density drag: max relative error of a_nongrav {err:.3e}")
+    assert err <= 1e-14

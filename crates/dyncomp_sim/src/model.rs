@@ -5,8 +5,11 @@
 //! transformation quaternion J2000->body, scalar first (6..10), body rate wrt inertial in
 //! body axes [rad/s] (10..13).
 
+use dyncomp_atmos::{met_atmosphere, MetInputs, MetOutput};
 use dyncomp_ephem::De405;
-use dyncomp_frames::{earth_orientation, EarthOrientation, ParityEarthOrientation};
+use dyncomp_frames::{
+    earth_orientation, geodetic_from_ecef, EarthOrientation, ParityEarthOrientation,
+};
 use dyncomp_gravity::{accel_third_body, accel_third_body_direct, SphericalHarmonics};
 use dyncomp_math::{
     add, mat_mul, mat_t_vec, mat_vec, norm, scale, sub, transpose, Mat3, Vec3, ZERO3,
@@ -61,9 +64,29 @@ pub struct Aux {
     pub tau_ext_struct: Vec3,
 }
 
+/// Where the drag law takes its density from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DragDensity {
+    /// A fixed value [kg/m^3] (RUN_6A).
+    Constant(f64),
+    /// MET at the start of each step, held over the RK4 stages (JEOD parity).
+    MetHeld,
+    /// MET at every derivative evaluation (dop853).
+    MetEachEval,
+}
+
+/// Solar and geomagnetic inputs of MET.
+#[derive(Debug, Clone, Copy)]
+pub struct MetSettings {
+    pub f107: f64,
+    pub f107_avg: f64,
+    pub ap: f64,
+}
+
 /// Drag settings resolved for the loop.
 #[derive(Debug, Clone, Copy)]
 pub struct Drag {
+    pub density: DragDensity,
     pub cd: f64,
     pub area_m2: f64,
     /// Co-rotation rate of the atmosphere about J2000 Z [rad/s].
@@ -91,6 +114,11 @@ pub struct Env {
     /// Gravitational parameters of the Sun and Moon when their perturbation is on.
     pub mu_sun: Option<f64>,
     pub mu_moon: Option<f64>,
+    /// MET inputs when the atmosphere is modelled.
+    pub met: Option<MetSettings>,
+    /// Ellipsoid of the geodetic coordinates.
+    pub r_eq_m: f64,
+    pub flattening_inv: f64,
 }
 
 /// Geocentric Sun and Moon positions [m], J2000.
@@ -109,6 +137,26 @@ impl Env {
                 earth_orientation(self.time.jd_tt(t_s), self.time.jd_ut1(t_s), self.polar)
             }
         }
+    }
+
+    /// MET V2.0 at the vehicle: geodetic coordinates in the Earth-fixed frame of the current
+    /// orientation, UTC truncated Julian date (SCENARIOS.md sec. 6).
+    pub fn met_at(&self, t_s: f64, r_j2000: Vec3) -> Result<MetOutput, String> {
+        let Some(m) = &self.met else {
+            return Err("atmosphere model is \"none\" but MET was requested".into());
+        };
+        let r_ecef = mat_vec(&self.orientation(t_s).t_j2000_to_ecef, r_j2000);
+        let (lat, lon, alt) = geodetic_from_ecef(r_ecef, self.r_eq_m, self.flattening_inv);
+        let inp = MetInputs {
+            alt_geodetic_m: alt,
+            lat_geodetic_rad: lat,
+            lon_rad: lon,
+            tjt_utc: self.time.tjt_utc(t_s),
+            f107: m.f107,
+            f107_avg: m.f107_avg,
+            ap: m.ap,
+        };
+        met_atmosphere(&inp).map_err(|e| format!("MET at t = {t_s} s: {e}"))
     }
 
     /// Geocentric Sun and Moon from DE405 at TT (JEOD's ephemeris time argument).
@@ -192,7 +240,18 @@ impl Model {
             let wind = [-d.wind_omega_radps * r[1], d.wind_omega_radps * r[0], 0.0];
             let v_rel = sub(v, wind);
             let vm = norm(v_rel);
-            f_aero_j2000 = scale(-0.5 * held.rho_drag * vm * d.cd * d.area_m2, v_rel);
+            let rho = if d.density == DragDensity::MetEachEval {
+                match self.env.met_at(t_s, r) {
+                    Ok(m) => m.density_kgpm3,
+                    Err(e) => {
+                        self.failure.get_or_insert(e);
+                        f64::NAN
+                    }
+                }
+            } else {
+                held.rho_drag
+            };
+            f_aero_j2000 = scale(-0.5 * rho * vm * d.cd * d.area_m2, v_rel);
         }
         let f_aero_body = mat_vec(&t_j2000_body, f_aero_j2000);
         let f_aero_struct = mat_vec(&t_body_struct, f_aero_body);

@@ -7,7 +7,7 @@ use crate::kernels::{
     euler_to_matrix, matrix_to_euler, matrix_to_quat, osculating_elements, quat_normalize,
     quat_to_matrix, t_j2000_to_lvlh, w_inertial_from_lvlh_rate, EulerSeq,
 };
-use crate::model::{split, Drag, EarthMode, Env, Held, Model, State};
+use crate::model::{split, Drag, DragDensity, EarthMode, Env, Held, MetSettings, Model, State};
 use crate::{RunOutput, RunStats, SimError};
 use dyncomp_dynamics::{dop853_integrate, rk4_step, Dop853Settings};
 use dyncomp_ephem::De405;
@@ -65,13 +65,6 @@ fn invalid(cfg: &ScenarioConfig, key: &str, reason: impl Into<String>) -> SimErr
     }
 }
 
-fn not_built(cfg: &ScenarioConfig, model: &str) -> SimError {
-    SimError::ModelNotBuilt {
-        scenario: cfg.id.clone(),
-        model: model.to_string(),
-    }
-}
-
 fn seq(cfg: &ScenarioConfig, key: &str, name: &str) -> Result<EulerSeq, SimError> {
     EulerSeq::parse(name).ok_or_else(|| {
         invalid(cfg, key, format!("unknown Euler sequence {name:?}; use yaw_pitch_roll, roll_pitch_yaw or pitch_yaw_roll"))
@@ -85,7 +78,6 @@ struct Setup {
     wrenches: Vec<crate::config::Wrench>,
     seq_lvlh: EulerSeq,
     seq_j2000: EulerSeq,
-    constant_density: f64,
     n_log: usize,
     r_eq_m: f64,
     flattening_inv: f64,
@@ -143,19 +135,24 @@ fn setup(cfg: &ScenarioConfig) -> Result<Setup, SimError> {
         ));
     }
     let drag = if cfg.drag.enabled {
-        match cfg.drag.constant_density_kgpm3 {
-            Some(_) => Some(Drag {
-                cd: cfg.drag.cd,
-                area_m2: cfg.drag.area_m2,
-                wind_omega_radps: cfg.drag.wind_omega_radps,
-            }),
-            None => {
-                return Err(not_built(
+        let density = match cfg.drag.constant_density_kgpm3 {
+            Some(rho) => DragDensity::Constant(rho),
+            None if cfg.atmosphere.model != "met2" => {
+                return Err(invalid(
                     cfg,
-                    "drag with atmosphere_met2 density (crate dyncomp_atmos)",
+                    "drag.constant_density_kgpm3",
+                    "drag needs a constant density or atmosphere.model = \"met2\"",
                 ))
             }
-        }
+            None if cfg.integrator.method == "rk4_parity" => DragDensity::MetHeld,
+            None => DragDensity::MetEachEval,
+        };
+        Some(Drag {
+            density,
+            cd: cfg.drag.cd,
+            area_m2: cfg.drag.area_m2,
+            wind_omega_radps: cfg.drag.wind_omega_radps,
+        })
     } else {
         None
     };
@@ -206,7 +203,6 @@ fn setup(cfg: &ScenarioConfig) -> Result<Setup, SimError> {
         wrenches: cfg.wrenches.clone(),
         seq_lvlh: seq(cfg, "euler_sequences.lvlh", &cfg.euler_sequences.lvlh)?,
         seq_j2000: seq(cfg, "euler_sequences.j2000", &cfg.euler_sequences.j2000)?,
-        constant_density: cfg.drag.constant_density_kgpm3.unwrap_or(0.0),
         n_log,
         r_eq_m: cfg.earth.r_eq_m,
         flattening_inv: cfg.earth.flattening_inv,
@@ -280,6 +276,13 @@ fn build_env(cfg: &ScenarioConfig) -> Result<Env, SimError> {
             .moon
             .enabled
             .then_some(cfg.gravity.moon.mu_m3ps2),
+        met: (cfg.atmosphere.model == "met2").then_some(MetSettings {
+            f107: cfg.atmosphere.f107,
+            f107_avg: cfg.atmosphere.f107_avg,
+            ap: cfg.atmosphere.ap,
+        }),
+        r_eq_m: cfg.earth.r_eq_m,
+        flattening_inv: cfg.earth.flattening_inv,
     };
     if env.ephem.is_some() {
         for t in [0.0, cfg.duration_s] {
@@ -289,8 +292,9 @@ fn build_env(cfg: &ScenarioConfig) -> Result<Env, SimError> {
     Ok(env)
 }
 
-/// The held quantities for a step (or segment) starting at `t`: wrenches active on [t_on, t_off).
-fn held_at(s: &Setup, t: f64) -> Held {
+/// The held quantities for a step (or segment) starting at `t` from state `y`: wrenches
+/// active on [t_on, t_off) and the drag density (constant, or MET at `t` in parity mode).
+fn held_at(cfg: &ScenarioConfig, s: &Setup, t: f64, y: &State) -> Result<Held, SimError> {
     let mut h = Held {
         f_wrench_struct: ZERO3,
         tau_wrench_struct: ZERO3,
@@ -304,15 +308,34 @@ fn held_at(s: &Setup, t: f64) -> Held {
             }
         }
     }
-    if s.model.drag.is_some() {
-        h.rho_drag = s.constant_density;
+    match s.model.drag.map(|d| d.density) {
+        Some(DragDensity::Constant(rho)) => h.rho_drag = rho,
+        Some(DragDensity::MetHeld) => {
+            h.rho_drag = s
+                .model
+                .env
+                .met_at(t, [y[0], y[1], y[2]])
+                .map_err(|e| SimError::Integration {
+                    scenario: cfg.id.clone(),
+                    t_s: t,
+                    reason: e,
+                })?
+                .density_kgpm3;
+        }
+        _ => {}
     }
-    h
+    Ok(h)
 }
 
 /// One log row from the state at `t` (accelerations: the value the step starting at `t` uses).
-fn log_row(s: &mut Setup, log: &mut Log, t: f64, y: &State) {
-    let held = held_at(s, t);
+fn log_row(
+    cfg: &ScenarioConfig,
+    s: &mut Setup,
+    log: &mut Log,
+    t: f64,
+    y: &State,
+) -> Result<(), SimError> {
+    let held = held_at(cfg, s, t, y)?;
     let evals = s.model.evaluations;
     let (_, aux) = s.model.eval(t, y, &held);
     s.model.evaluations = evals; // logging evaluations are not integration work
@@ -372,7 +395,28 @@ fn log_row(s: &mut Setup, log: &mut Log, t: f64, y: &State) {
         log.put3("r_sun_j2000", "_m", sm.r_sun);
         log.put3("r_moon_j2000", "_m", sm.r_moon);
     }
+    if s.model.env.met.is_some() {
+        let m = s
+            .model
+            .env
+            .met_at(t, r)
+            .map_err(|e| SimError::Integration {
+                scenario: cfg.id.clone(),
+                t_s: t,
+                reason: e,
+            })?;
+        log.put("rho_kgpm3", m.density_kgpm3);
+        log.put("temp_K", m.temperature_k);
+    }
+    if let Some(f) = s.model.failure.take() {
+        return Err(SimError::Integration {
+            scenario: cfg.id.clone(),
+            t_s: t,
+            reason: f,
+        });
+    }
     log.end_row();
+    Ok(())
 }
 
 fn check_finite(cfg: &ScenarioConfig, t: f64, y: &State) -> Result<(), SimError> {
@@ -428,11 +472,11 @@ fn run_rk4(
         ));
     }
     let mut y = s.y0;
-    log_row(s, log, 0.0, &y);
+    log_row(cfg, s, log, 0.0, &y)?;
     let total = s.n_log * per_log;
     for n in 0..total {
         let t = n as f64 * dt;
-        let held = held_at(s, t);
+        let held = held_at(cfg, s, t, &y)?;
         let model = &mut s.model;
         let mut sys = |tt: f64, yy: &State| model.eval(tt, yy, &held).0;
         y = rk4_step(&mut sys, t, &y, dt);
@@ -457,7 +501,7 @@ fn run_rk4(
         if (n + 1) % per_log == 0 {
             let tl = (n + 1) as f64 * dt;
             check_finite(cfg, tl, &y)?;
-            log_row(s, log, tl, &y);
+            log_row(cfg, s, log, tl, &y)?;
         }
     }
     Ok(())
@@ -526,7 +570,7 @@ fn run_dop853(
             .copied()
             .filter(|&t| t >= a && (t < b || (last && t <= b)))
             .collect();
-        let held = held_at(s, a);
+        let held = held_at(cfg, s, a, &y)?;
         let model = &mut s.model;
         let mut sys = |tt: f64, yy: &State| model.eval(tt, yy, &held).0;
         let mut on_out = |t: f64, yy: &State| rows.push((t, *yy));
@@ -548,7 +592,7 @@ fn run_dop853(
         check_finite(cfg, t, &yy)?;
         let qn = quat_normalize([yy[6], yy[7], yy[8], yy[9]]);
         yy[6..10].copy_from_slice(&qn);
-        log_row(s, log, t, &yy);
+        log_row(cfg, s, log, t, &yy)?;
     }
     Ok(())
 }
@@ -657,7 +701,7 @@ fn describe_models(cfg: &ScenarioConfig) -> Vec<(String, String)> {
     put(
         "drag",
         if cfg.drag.enabled {
-            format!("F = -1/2 rho |v_rel|^2 Cd A v_rel_hat, Cd {}, A {} m^2, rho constant {:?} kg/m^3, wind omega {} rad/s about J2000 Z", cfg.drag.cd, cfg.drag.area_m2, cfg.drag.constant_density_kgpm3, cfg.drag.wind_omega_radps)
+            format!("F = -1/2 rho |v_rel|^2 Cd A v_rel_hat, Cd {}, A {} m^2, rho {} kg/m^3, wind omega {} rad/s about J2000 Z", cfg.drag.cd, cfg.drag.area_m2, cfg.drag.constant_density_kgpm3.map_or("MET".to_string(), |r| format!("constant {r}")), cfg.drag.wind_omega_radps)
         } else {
             "off".into()
         },
@@ -672,7 +716,7 @@ fn describe_models(cfg: &ScenarioConfig) -> Vec<(String, String)> {
     put(
         "atmosphere",
         if cfg.atmosphere.model == "met2" {
-            "MET V2.0 not wired in yet: rho_kgpm3 and temp_K omitted".into()
+            format!("MET V2.0 (JEOD flavour), F10.7 {} avg {} Ap {}, geodetic inputs, UTC date; logged every row; drag density {}", cfg.atmosphere.f107, cfg.atmosphere.f107_avg, cfg.atmosphere.ap, if cfg.integrator.method == "rk4_parity" { "at step start, held over the stages" } else { "at every evaluation" })
         } else {
             "none".into()
         },
