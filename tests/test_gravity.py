@@ -259,6 +259,16 @@ def test_gradient_vs_mpmath_hessian_and_fd(shared):
         )
         worst_tr = max(worst_tr, abs(g[0][0] + g[1][1] + g[2][2]) / gscale)
         assert _rel(a, model.accel(r)) == 0.0
+    many_a, many_g = model.accel_gradient_many([p[3] for p in pts])
+    assert [list(x) for x in many_g] == [list(model.accel_gradient(p[3])[1]) for p in pts]
+    assert many_a == [model.accel(p[3]) for p in pts]
+    assert _core.sph_accel_gradient(model, 8, 8, pts[0][3]) == model.accel_gradient(pts[0][3])
+    assert _core.sph_accel_gradient_many(str(path), 8, 8, [pts[1][3]]) == (
+        [model.accel(pts[1][3])],
+        [model.accel_gradient(pts[1][3])[1]],
+    )
+    with pytest.raises(_core.DyncompError, match="handle is 8x8"):
+        _core.sph_accel(model, 4, 4, pts[0][3])
     print(
         f"GGM05C 8x8 gradient (relative to mu/r^3): vs mpmath Hessian {worst_mp:.2e}, vs central "
         f"FD of accel {worst_fd:.2e}, asymmetry {worst_sym:.2e}, trace {worst_tr:.2e}"
