@@ -54,7 +54,8 @@ def test_every_jeod_row(shared, name):
         f"{name}: {len(rows)} rows, max rel rho {rel_rho.max():.3e}, "
         f"max abs rho {abs_rho.max():.3e} kg/m3, max rel T {rel_t.max():.3e}"
     )
-    bad = np.flatnonzero((rel_rho > 1e-6) | (abs_rho > 1e-13) | (rel_t > 1e-6))
+    # Required 1e-6 rel / 1e-13 kg/m3 / 1e-6 rel; the JEOD flavour is held 100x tighter.
+    bad = np.flatnonzero((rel_rho > 1e-8) | (abs_rho > 1e-13) | (rel_t > 1e-8))
     assert bad.size == 0, [(rows[i]["t"], rows[i]["alt"], rel_rho[i], rel_t[i]) for i in bad]
 
 
