@@ -324,6 +324,11 @@ def test_available_models_and_output_keys():
     )
     assert abs(c["r_pol_earth_m"] - 6356752.314245179) < 1e-8
     assert abs(c["e2_earth"] - 0.0066943799901413165) < 1e-17
+    # YPR [0, -11.6, 0] deg wrt LVLH is a pure pitch: pitch_yaw_roll [-11.6, 0, 0] deg.
+    e = [out["columns"][f"euler_lvlh_{k}_rad"][0] for k in (1, 2, 3)]
+    eerr = max(abs(e[0] + 11.6 * D2R), abs(e[1]), abs(e[2]))
+    print(f"t=0 LVLH Euler (pitch_yaw_roll) error {eerr:.3e} rad")
+    assert eerr <= 1e-14
     assert out["stats"]["steps"] == 120 * 32
     assert out["stats"]["derivative_evaluations"] == 4 * 120 * 32
 
