@@ -197,10 +197,13 @@ fn polar_motion(xp: f64, yp: f64) -> Vec<[f64; 3]> {
     fr::polar_motion(xp, yp).to_vec()
 }
 
+/// One nutation term as returned to Python.
+type NutationRow = (i8, i8, i8, i8, i8, f64, f64, f64, f64);
+
 /// The 106-term IAU 1980 nutation table as carried by the code:
 /// list of (l, l', F, D, Omega, dpsi_a, dpsi_b, deps_a, deps_b), amplitudes in 1e-4 arcsec.
 #[pyfunction]
-fn nutation_table() -> Vec<(i8, i8, i8, i8, i8, f64, f64, f64, f64)> {
+fn nutation_table() -> Vec<NutationRow> {
     fr::NUTATION_IAU1980
         .iter()
         .map(|t| {
