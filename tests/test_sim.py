@@ -519,3 +519,31 @@ def test_constant_density_drag_matches_hand_formula():
     err = np.abs(col3(out, "a_nongrav_j2000", "_mps2") - a).max() / np.abs(a).max()
     print(f"constant-density drag: max relative error of a_nongrav {err:.3e}")
     assert err <= 1e-14
+
+
+def test_inconsistent_settings_are_refused():
+    cfg = typical(duration_s=60.0)
+    cfg["gravity_gradient_torque"] = True
+    cfg["gravity"]["gradient"] = False
+    with pytest.raises(_core.DyncompError, match=r"gravity\.gradient"):
+        run(cfg)
+    cfg = typical(duration_s=60.0)
+    cfg["euler_sequences"]["lvlh"] = "pitch_pitch_roll"
+    with pytest.raises(_core.DyncompError, match=r"euler_sequences\.lvlh"):
+        run(cfg)
+    cfg = typical(duration_s=60.0)
+    cfg["wrenches"] = [
+        {
+            "name": "odd",
+            "force_struct_n": [1.0, 0, 0],
+            "torque_struct_nm": [0, 0, 0],
+            "t_on_s": 10.01,
+            "t_off_s": 20.0,
+        }
+    ]
+    with pytest.raises(_core.DyncompError, match=r"t_on_s"):
+        run(cfg)
+    cfg = typical(duration_s=60.0)
+    cfg["gravity"]["sun"]["enabled"] = True
+    with pytest.raises(_core.DyncompError, match="ephemeris_dir"):
+        run(cfg)

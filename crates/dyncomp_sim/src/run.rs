@@ -124,6 +124,13 @@ pub(crate) fn initial_attitude(cfg: &ScenarioConfig) -> Result<(Mat3, Vec3), Sim
 
 fn setup(cfg: &ScenarioConfig) -> Result<Setup, SimError> {
     let env = build_env(cfg)?;
+    if cfg.gravity_gradient_torque && !cfg.gravity.gradient {
+        return Err(invalid(
+            cfg,
+            "gravity.gradient",
+            "the gravity-gradient torque needs the Earth gradient: set gravity.gradient = true",
+        ));
+    }
     if !positive(cfg.gravity.mu_earth_m3ps2) {
         return Err(invalid(cfg, "gravity.mu_earth_m3ps2", "must be positive"));
     }
