@@ -277,3 +277,50 @@ def test_out_of_range_raises_naming_input():
         print(exc.value)
     with pytest.raises(_core.DyncompError, match="flavor"):
         _core.met_atmosphere(**ok, flavor="msis")
+
+
+def _geodetic(x, y, z, a=6378137.0, f=1 / 298.257223563):
+    """Geodetic latitude, longitude, height on JEOD's Earth ellipsoid (SCENARIOS sec. 4)."""
+    e2 = f * (2 - f)
+    lon = math.atan2(y, x)
+    p = math.hypot(x, y)
+    lat = math.atan2(z, p * (1 - e2))
+    for _ in range(10):
+        n = a / math.sqrt(1 - e2 * math.sin(lat) ** 2)
+        h = p / math.cos(lat) - n
+        lat = math.atan2(z, p * (1 - e2 * n / (n + h)))
+    n = a / math.sqrt(1 - e2 * math.sin(lat) ** 2)
+    return lat, lon, p / math.cos(lat) - n
+
+
+def test_jeod_run_6b_logged_density(shared):
+    # RUN_6B: epoch 2007-11-20 00:00:00 UTC (TJT 14424.0, SCENARIOS sec. 2, no leap second
+    # in the run), mean solar level F10.7 = F10.7avg = 128.8, Ap = 15.7 (sec. 6). Vehicle
+    # position from JEOD's aero log, Earth-fixed via JEOD's logged T_pfix at the same time.
+    ref = shared / "reference" / "jeod"
+    with open(ref / "RUN_6B_log_aero.csv", newline="") as fh:
+        aero = list(csv.DictReader(fh))
+    with open(ref / "RUN_6B_log_Earth_RNP_ascii.csv", newline="") as fh:
+        rnp = {r["t"]: r for r in csv.DictReader(fh)}
+    alt, lat, lon, tjt, rho_ref = [], [], [], [], []
+    for r in aero:
+        if r["t"] not in rnp:
+            continue
+        q = rnp[r["t"]]
+        t_pfix = np.array([[float(q[f"Tpfix{i}{j}"]) for j in range(3)] for i in range(3)])
+        x = t_pfix @ np.array([float(r["r_x"]), float(r["r_y"]), float(r["r_z"])])
+        la, lo, h = _geodetic(*x)
+        alt.append(h)
+        lat.append(la)
+        lon.append(lo)
+        tjt.append(14424.0 + float(r["t"]) / 86400.0)
+        rho_ref.append(float(r["rho"]))
+    assert len(rho_ref) > 50, "RUN_6B aero and RNP logs share too few rows"
+    out = _core.met_atmosphere_vec(alt, lat, lon, tjt, 128.8, 128.8, 15.7)
+    rel = np.abs(np.array(out["density_kgpm3"]) / np.array(rho_ref) - 1)
+    absd = np.abs(np.array(out["density_kgpm3"]) - np.array(rho_ref))
+    print(
+        f"RUN_6B: {len(rel)} rows, alt {min(alt) / 1e3:.1f}-{max(alt) / 1e3:.1f} km, "
+        f"max rel rho {rel.max():.3e}, max abs {absd.max():.3e} kg/m3"
+    )
+    assert rel.max() < 1e-8 and absd.max() < 1e-13
