@@ -547,3 +547,27 @@ def test_inconsistent_settings_are_refused():
     cfg["gravity"]["sun"]["enabled"] = True
     with pytest.raises(_core.DyncompError, match="ephemeris_dir"):
         run(cfg)
+
+
+@pytest.mark.parametrize("method", ["rk4_parity", "dop853"])
+def test_zero_duration_and_wrench_rows(method):
+    """duration 0 logs the t = 0 row; a wrench on [60, 90) shows at the 60-s row, not at 120 s."""
+    out = run(typical(duration_s=0.0, method=method))
+    assert out["columns"]["t_s"] == [0.0]
+    cfg = typical(duration_s=120.0, method=method)
+    cfg["wrenches"] = [
+        {
+            "name": "a",
+            "force_struct_n": [100.0, 0, 0],
+            "torque_struct_nm": [0, 0, 1.0],
+            "t_on_s": 60.0,
+            "t_off_s": 90.0,
+        }
+    ]
+    c = run(cfg)["columns"]
+    print(method, "f_ext_x rows", c["f_ext_struct_x_N"], "tau_ext_z rows", c["tau_ext_struct_z_Nm"])
+    assert c["f_ext_struct_x_N"] == [0.0, 100.0, 0.0]
+    assert c["tau_ext_struct_z_Nm"] == [0.0, 1.0, 0.0]
+    # a_nongrav at 60 s: 100 N / 4e5 kg.
+    ng = np.linalg.norm(col3({"columns": c}, "a_nongrav_j2000", "_mps2")[1])
+    assert abs(ng - 100.0 / 400000.0) <= 1e-18

@@ -556,6 +556,9 @@ fn run_dop853(
     }
     bounds.sort_by(|a, b| a.partial_cmp(b).unwrap());
     bounds.dedup();
+    if bounds.len() < 2 {
+        bounds.push(t_end); // zero duration: one empty segment logs t = 0
+    }
     let log_times: Vec<f64> = (0..=s.n_log)
         .map(|k| k as f64 * cfg.log_interval_s)
         .collect();
