@@ -44,8 +44,8 @@ fn typical(duration_s: f64) -> serde_json::Value {
     })
 }
 
-/// The first data row of a JEOD state file as (header, values).
-fn first_row(file: &str) -> (Vec<String>, Vec<f64>) {
+/// All data rows of a JEOD state file as (header, rows).
+fn rows(file: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     let path = format!("{JEOD}{file}");
     let text = std::fs::read_to_string(&path)
         .unwrap_or_else(|e| panic!("JEOD reference rows missing at {path}: {e}"));
@@ -56,13 +56,17 @@ fn first_row(file: &str) -> (Vec<String>, Vec<f64>) {
         .split(',')
         .map(str::to_string)
         .collect();
-    let row = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(|x| x.parse().unwrap())
+    let data = lines
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
-    (head, row)
+    (head, data)
+}
+
+/// The first data row of a JEOD state file as (header, values).
+fn first_row(file: &str) -> (Vec<String>, Vec<f64>) {
+    let (head, mut data) = rows(file);
+    (head, data.swap_remove(0))
 }
 
 fn t0_matrix_error(cfg: serde_json::Value, file: &str) -> f64 {
@@ -105,4 +109,38 @@ fn t0_matrix_run_10a() {
     let err = t0_matrix_error(cfg, "RUN_10A_log_state_ASCII.csv");
     println!("RUN_10A t=0 T_j2000_body max |error| = {err:e}");
     assert!(err < 1e-15, "{err:e}");
+}
+
+/// RUN_9A (ISS, inertial zero rate, 10 N m about structural X on [1000, 2000) s), 8 h in
+/// rk4_parity, against every JEOD row: positions within 1e-3 m, attitude within 1e-6 deg.
+#[test]
+fn run_9a_rows_rk4_parity() {
+    let mut cfg = typical(28800.0);
+    cfg["initial_state"]["rate_reference"] = json!("j2000");
+    cfg["wrenches"] = json!([{"name": "torque", "force_struct_n": [0.0, 0.0, 0.0],
+        "torque_struct_nm": [10.0, 0.0, 0.0], "t_on_s": 1000.0, "t_off_s": 2000.0}]);
+    let cfg: ScenarioConfig = serde_json::from_value(cfg).unwrap();
+    let out = run(&cfg).unwrap();
+    let col = |name: &str| &out.columns.iter().find(|c| c.0 == name).unwrap().1;
+    let (head, data) = rows("RUN_9A_log_state_ASCII.csv");
+    let k = |name: &str| head.iter().position(|h| h == name).unwrap();
+    let (mut perr, mut aerr): (f64, f64) = (0.0, 0.0);
+    for row in &data {
+        let i = (row[k("t")] / 60.0).round() as usize;
+        assert_eq!(col("t_s")[i], row[k("t")]);
+        let mut d2: f64 = 0.0;
+        for c in ["x", "y", "z"] {
+            d2 += (col(&format!("r_j2000_{c}_m"))[i] - row[k(&format!("r_{c}"))]).powi(2);
+        }
+        perr = perr.max(d2.sqrt());
+        // Rotation angle of T_sim T_jeod^T from its skew part (small angles).
+        let t = |a: usize, b: usize| col(&format!("T_j2000_body_{a}{b}"))[i];
+        let tj = |a: usize, b: usize| row[k(&format!("T{a}{b}"))];
+        let m = |a: usize, b: usize| (0..3).map(|c| t(a, c) * tj(b, c)).sum::<f64>();
+        let ax = [m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1)];
+        let s = (ax[0] * ax[0] + ax[1] * ax[1] + ax[2] * ax[2]).sqrt() / 2.0;
+        aerr = aerr.max(s.asin().to_degrees());
+    }
+    println!("RUN_9A rk4_parity vs JEOD: max |dr| = {perr:e} m, max attitude error = {aerr:e} deg");
+    assert!(perr <= 1e-3 && aerr <= 1e-6);
 }
