@@ -90,7 +90,8 @@ def test_parity_mode_vs_jeod(rnp_rows) -> None:
         f"parity (JEOD time chain) vs JEOD: R {e_r:.2e}; Tpfix {e_t:.2e}; GAST {e_gast:.2e} rad; "
         f"parity from two-part UT1: Tpfix {e_r2:.2e}"
     )
-    assert e_r <= 1e-11 and e_t <= 1e-11 and e_gast <= 1e-11 and e_r2 <= 1e-10
+    # JEOD printed 16 significant digits (4.4e-16 near 2 pi): parity is at that resolution.
+    assert e_r <= 5e-16 and e_t <= 5e-16 and e_gast <= 5e-16 and e_r2 <= 1e-10
 
 
 def test_pyerfa_single_double_jd_explains_readme_gap(rnp_rows) -> None:

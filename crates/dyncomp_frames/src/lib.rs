@@ -22,9 +22,10 @@ pub use attitude::{
 pub use geodetic::{check_ellipsoid, ecef_from_geodetic, geodetic_from_ecef};
 pub use nutation_table::{NutationTerm, NUTATION_IAU1980};
 pub use rnp::{
-    earth_orientation, eqeq_classical, fundamental_args_iau80, gmst_iau82, gmst_jeod, jeod_ut1_tjt,
-    mean_obliquity_iau80, nutation_iau80, nutation_matrix, polar_motion, precession_angles_iau76,
-    precession_iau76, wrap_two_pi, EarthOrientation, ParityEarthOrientation,
+    earth_orientation, eqeq_classical, fundamental_args_iau80, gast_jeod, gmst_iau82, gmst_jeod,
+    gmst_seconds_jeod, jeod_ut1_tjt, mean_obliquity_iau80, nutation_iau80, nutation_matrix,
+    polar_motion, precession_angles_iau76, precession_iau76, wrap_two_pi, EarthOrientation,
+    ParityEarthOrientation,
 };
 
 /// Errors of the frames crate.

@@ -185,8 +185,7 @@ fn slow_part(jd_tt: JulianDate) -> SlowPart {
     }
 }
 
-fn assemble(s: &SlowPart, gmst: f64, polar: Option<[f64; 2]>) -> EarthOrientation {
-    let gast = wrap_two_pi(gmst + s.eqeq);
+fn assemble(s: &SlowPart, gmst: f64, gast: f64, polar: Option<[f64; 2]>) -> EarthOrientation {
     let r = rot3(gast);
     let w = match polar {
         Some([xp, yp]) => polar_motion(xp, yp),
@@ -220,7 +219,9 @@ pub fn earth_orientation(
     jd_ut1: JulianDate,
     polar: Option<[f64; 2]>,
 ) -> EarthOrientation {
-    assemble(&slow_part(jd_tt), gmst_iau82(jd_ut1), polar)
+    let slow = slow_part(jd_tt);
+    let gmst = gmst_iau82(jd_ut1);
+    assemble(&slow, gmst, wrap_two_pi(gmst + slow.eqeq), polar)
 }
 
 /// JEOD's TJT of its UT1 epoch (the UT1 reading at J2000.0 TT in its tables).
@@ -228,15 +229,40 @@ pub const JEOD_UT1_EPOCH_TJT: f64 = 11544.499261238;
 /// JEOD's TJT of its TAI epoch (J2000.0 TT - 32.184 s).
 pub const JEOD_TAI_EPOCH_TJT: f64 = 11544.4996275;
 
-/// GMST [rad, 0..2pi) exactly as JEOD forms it (JEOD Time Representations, TimeConverter
-/// UT1 GMST eq. 3.2): UT1 held as one truncated-JD double, d = (TJT - 11544.499261238)
-/// - 0.000738762 days, GMST days = 0.7790572733 + 1.002737909350795 d + 8.0775e-16 d^2
-/// - 1.5e-24 d^3, seconds = days * 86400, angle = fmod(seconds, 86400) / 240 deg.
+/// GMST in JEOD's sidereal seconds (JEOD Time Representations, TimeConverter UT1 GMST
+/// eq. 3.2, with JEOD's order of operations): UT1 held as one truncated-JD double,
+/// d = (TJT - 11544.499261238) - 0.000738762 days, GMST days = 0.7790572733
+/// + 1.002737909350795 d + 8.0775e-16 d^2 - 1.5e-24 d^3, seconds = days * 86400.
+pub fn gmst_seconds_jeod(ut1_tjt: f64) -> f64 {
+    let dd = (ut1_tjt - JEOD_UT1_EPOCH_TJT) - 0.000738762;
+    let dd2 = dd * dd;
+    let dd3 = dd * dd2;
+    (0.7790572733 + 1.002737909350795 * dd + 8.0775e-16 * dd2 - 1.5e-24 * dd3) * 86400.0
+}
+
+/// JEOD's sidereal seconds to an angle in [0, 2pi): (s / 240) deg, reduced by subtracting the
+/// truncated number of revolutions (JEOD RNP model, sec. 3.2.3 eq. 3.12-3.13).
+fn jeod_sidereal_angle(seconds: f64) -> f64 {
+    let theta = (seconds / 240.0) * (std::f64::consts::PI / 180.0);
+    let revs = theta / (2.0 * std::f64::consts::PI);
+    let theta = (revs - revs.trunc()) * 2.0 * std::f64::consts::PI;
+    if theta < 0.0 {
+        theta + TWO_PI
+    } else {
+        theta
+    }
+}
+
+/// GMST [rad, 0..2pi) as JEOD forms it from its single-double UT1 truncated JD.
 pub fn gmst_jeod(ut1_tjt: f64) -> f64 {
-    let d = (ut1_tjt - JEOD_UT1_EPOCH_TJT) - 0.000738762;
-    let days = 0.7790572733 + 1.002737909350795 * d + 8.0775e-16 * d * d - 1.5e-24 * d * d * d;
-    let seconds = days * 86400.0;
-    (seconds % 86400.0) / 240.0 * (std::f64::consts::PI / 180.0)
+    jeod_sidereal_angle(gmst_seconds_jeod(ut1_tjt))
+}
+
+/// GAST [rad, 0..2pi) as JEOD forms it: the equation of the equinoxes is added in seconds of
+/// time to the GMST seconds before the conversion to an angle.
+pub fn gast_jeod(ut1_tjt: f64, eqeq: f64) -> f64 {
+    let eqeq_s = eqeq * (43200.0 / std::f64::consts::PI);
+    jeod_sidereal_angle(gmst_seconds_jeod(ut1_tjt) + eqeq_s)
 }
 
 /// JEOD's single-double UT1 truncated Julian date at simulation time `t_s`, following its
@@ -251,7 +277,7 @@ pub fn jeod_ut1_tjt(tm: &TimeModel, t_s: f64) -> f64 {
 
 /// JEOD-parity Earth orientation: P, N, dpsi, deps and EqEq refreshed by `update_slow`
 /// (JEOD: every 60 s), GAST recomputed at every call from JEOD's GMST and the cached EqEq
-/// (SCENARIOS.md sec. 1 and 3).
+/// with JEOD's arithmetic ([`gast_jeod`]) (SCENARIOS.md sec. 1 and 3).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ParityEarthOrientation {
     slow: SlowPart,
@@ -285,11 +311,12 @@ impl ParityEarthOrientation {
 
     /// Orientation from JEOD's single-double UT1 truncated Julian date.
     pub fn at_tjt(&self, ut1_tjt: f64) -> EarthOrientation {
-        assemble(&self.slow, gmst_jeod(ut1_tjt), self.polar)
+        let gast = gast_jeod(ut1_tjt, self.slow.eqeq);
+        assemble(&self.slow, gmst_jeod(ut1_tjt), gast, self.polar)
     }
 
     /// Orientation at simulation time `t_s` with UT1 formed by JEOD's time-update chain
-    /// ([`jeod_ut1_tjt`]); the closest reproduction of JEOD's logged GAST.
+    /// ([`jeod_ut1_tjt`]): reproduces JEOD's logged GAST to its printed digits.
     pub fn at_sim_time(&self, tm: &TimeModel, t_s: f64) -> EarthOrientation {
         self.at_tjt(jeod_ut1_tjt(tm, t_s))
     }

@@ -79,6 +79,7 @@ fn exact_and_parity_vs_jeod_rows() {
     let sec_to_rad = std::f64::consts::PI / 43200.0;
     let (mut e_pn, mut e_ang, mut e_r_exact, mut e_t_exact) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     let (mut e_r_par, mut e_t_par, mut e_gast_par) = (0.0f64, 0.0f64, 0.0f64);
+    let mut gast_digits_equal = 0;
     for row in &rows {
         let ex = earth_orientation(tm.jd_tt(row.t), tm.jd_ut1(row.t), None);
         e_pn = e_pn
@@ -95,6 +96,11 @@ fn exact_and_parity_vs_jeod_rows() {
         e_r_par = e_r_par.max(max_diff_t(&par.r, &row.r_t));
         e_t_par = e_t_par.max(max_diff(&par.t_j2000_to_ecef, &row.tpfix));
         e_gast_par = e_gast_par.max((par.gast - row.gast).abs());
+        // JEOD printed %.16g: our GAST rounded to 16 significant digits must be its number.
+        let printed: f64 = format!("{:.15e}", par.gast).parse().unwrap();
+        if printed == row.gast {
+            gast_digits_equal += 1;
+        }
     }
     println!(
         "{} rows: P,N max element error {e_pn:.2e}; dpsi/deps/eqeq {e_ang:.2e} rad",
@@ -102,8 +108,14 @@ fn exact_and_parity_vs_jeod_rows() {
     );
     println!("exact  mode: R {e_r_exact:.2e}, Tpfix {e_t_exact:.2e}");
     println!("parity mode: R {e_r_par:.2e}, Tpfix {e_t_par:.2e}, GAST {e_gast_par:.2e} rad");
+    println!(
+        "parity GAST equal to JEOD's printed 16 digits on {gast_digits_equal}/{} rows",
+        rows.len()
+    );
     assert!(e_pn < 1e-15);
     assert!(e_ang < 1e-17);
     assert!(e_r_exact < 1e-9 && e_t_exact < 1e-9);
-    assert!(e_r_par < 1e-11 && e_t_par < 1e-11 && e_gast_par < 1e-11);
+    // JEOD printed 16 significant digits: 4.4e-16 is the printing resolution near 2 pi.
+    assert!(e_r_par <= 5e-16 && e_t_par <= 5e-16 && e_gast_par <= 5e-16);
+    assert_eq!(gast_digits_equal, rows.len());
 }

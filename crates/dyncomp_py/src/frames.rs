@@ -161,6 +161,12 @@ fn gmst_jeod(ut1_tjt: f64) -> f64 {
     fr::gmst_jeod(ut1_tjt)
 }
 
+/// GAST [rad] as JEOD computes it: EqEq [rad] added in seconds of time to JEOD's GMST seconds.
+#[pyfunction]
+fn gast_jeod(ut1_tjt: f64, eqeq: f64) -> f64 {
+    fr::gast_jeod(ut1_tjt, eqeq)
+}
+
 /// IAU 1980 nutation (dpsi, deps) [rad] at TT = tt1 + tt2.
 #[pyfunction]
 fn nut80(tt1: f64, tt2: f64) -> (f64, f64) {
@@ -298,6 +304,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(parity_earth_orientation_sim, m)?)?;
     m.add_function(wrap_pyfunction!(gmst82, m)?)?;
     m.add_function(wrap_pyfunction!(gmst_jeod, m)?)?;
+    m.add_function(wrap_pyfunction!(gast_jeod, m)?)?;
     m.add_function(wrap_pyfunction!(nut80, m)?)?;
     m.add_function(wrap_pyfunction!(obl80, m)?)?;
     m.add_function(wrap_pyfunction!(pmat76, m)?)?;
