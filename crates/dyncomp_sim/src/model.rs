@@ -17,8 +17,8 @@ use dyncomp_math::{
 use dyncomp_time::TimeModel;
 
 use crate::kernels::{
-    euler_wdot, gravity_gradient_torque, point_mass_accel, point_mass_gradient, quat_rate,
-    quat_to_matrix,
+    euler_wdot, gravity_gradient_torque, point_mass_accel, point_mass_gradient, quat_normalize,
+    quat_rate, quat_to_matrix,
 };
 
 /// Number of state components.
@@ -199,7 +199,8 @@ impl Model {
     pub fn eval(&mut self, t_s: f64, y: &State, held: &Held) -> (State, Aux) {
         self.evaluations += 1;
         let (r, v, q, w) = split(y);
-        let t_j2000_body = quat_to_matrix(q);
+        // Attitude matrix of the unit quaternion (stage states are slightly off the unit sphere).
+        let t_j2000_body = quat_to_matrix(quat_normalize(q));
         let t_body_struct = transpose(&self.t_struct_to_body);
 
         let a_earth = match &self.env.field {
