@@ -3,7 +3,7 @@
 //! of JEOD's RNPJ2000 table (which is the order of the published series).
 //! The numbers are the published coefficients (facts). They were entered mechanically from
 //! the project's shared copy of the series (`shared/data/rnp/nutation_iau1980_106terms.txt`),
-//! so the term-by-term test (tests/test_frames_nutation.py) guards the transcription; the
+//! so the term-by-term test (tests/test_frames_jeod.py) guards the transcription; the
 //! independent check of the coefficients is the series comparison with pyerfa `nut80`
 //! (its own copy of the table) at 1e-13 rad, finer than the smallest term (0.1e-4" T).
 

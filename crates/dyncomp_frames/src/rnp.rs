@@ -110,7 +110,8 @@ pub fn nutation_matrix(eps_bar: f64, dpsi: f64, deps: f64) -> Mat3 {
 
 /// Greenwich mean sidereal time, IAU 1982 [rad, 0..2pi) (Aoki et al. 1982, A&A 105, 359):
 /// GMST = 24110.54841 s + 8640184.812866 s Tu + 0.093104 s Tu^2 - 6.2e-6 s Tu^3 at 0h UT1,
-/// plus the sidereal rotation of the UT1 time of day (here: Du days from J2000 + 12 h).
+/// plus the sidereal rotation of the UT1 time of day; evaluated as 2 pi frac(Du) +
+/// (67310.54841 s + ...) with Du = JD_UT1 - 2451545 from the two-part date.
 pub fn gmst_iau82(jd_ut1: JulianDate) -> f64 {
     let du = (jd_ut1.day - JD_J2000) + jd_ut1.frac;
     let tu = du / DAYS_PER_CENTURY;
