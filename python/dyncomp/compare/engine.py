@@ -253,6 +253,10 @@ def compare_logs(a: FederateLog, b: FederateLog, criteria: str = "AUTO") -> Comp
             f"log's times ({info['n_common']} rows)"
         )
     for which, log in (("A", a), ("B", b)):
+        models = log.meta.get("models") or {}
+        for key, text in models.items():
+            if str(key).startswith("deviation."):
+                notes.append(f"DEVIATION in {which} ({log.label}): {text}")
         chk = attitude_consistency(log.columns)
         if chk is not None and chk[0] > ATTITUDE_CONSISTENCY_RAD:
             notes.append(
