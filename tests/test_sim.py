@@ -388,11 +388,12 @@ def test_earth_orientation_columns_vs_jeod_run6b(shared, method):
     errs["gast"] = np.abs((dg + math.pi) % (2 * math.pi) - math.pi).max()
     print(f"{method} RNP vs JEOD RUN_6B: " + ", ".join(f"{k} {v:.3e}" for k, v in errs.items()))
     # Paper's RNP criterion 1e-9. Parity mode: P, N, EqEq held 60 s as JEOD, GAST from JEOD's
-    # single-double GMST (measured 4.5e-12 rad off); exact mode: GAST at the instant (2.4e-10).
+    # single-double GMST and logged arithmetic (measured 4.4e-16); exact mode: GAST at the instant
+    # (2.4e-10).
     for k in ("P", "N", "dpsi", "deps", "eqeq"):
         assert errs[k] <= 1e-12, k
     for k in ("R", "T_j2000_to_ecef", "gast"):
-        assert errs[k] <= (1e-11 if method == "rk4_parity" else 1e-9), k
+        assert errs[k] <= (1e-14 if method == "rk4_parity" else 1e-9), k
 
 
 def geodetic_consistency(out) -> float:
@@ -455,7 +456,9 @@ def test_field_and_third_body_vs_jeod(shared, run_id, method):
         f"{run_id} {method}: max |dr| = {perr:.3e} m, max |da| (t > 0) = {aerr:.3e} m/s^2, "
         f"geodetic re-projection {geo:.3e} m, stats {out['stats']}"
     )
-    assert perr <= 1e-3
+    # Paper criterion 0.1 m; the brief's 1e-3 m. rk4_parity reproduces JEOD's schedule and
+    # arithmetic (measured 1.5e-6 m / 8.4e-6 m): 2e-5 m guards that parity.
+    assert perr <= (2e-5 if method == "rk4_parity" else 1e-3)
     assert geo <= 1e-6
 
 
@@ -500,12 +503,13 @@ def test_met_drag_vs_jeod_run6b(shared, method):
         f"max |dr| = {perr:.3e} m, max |d a_nongrav|/|a_nongrav| = {ng_rel:.3e}"
     )
     assert rho_rel <= 1e-6
-    # rk4_parity holds MET for the step as JEOD does: 1e-3 m. dop853 evaluates MET at every
+    # rk4_parity holds MET density and wind for the step as JEOD does. dop853 evaluates MET at every
     # evaluation (continuous-time drag), which departs from JEOD's step-held density by ~6e-3 m
     # over 8 h: bound by the paper's test-6 criterion, 0.1 m (shared/spec/CRITERIA.md).
     # The aero force differs by ~5e-5 because JEOD logs the force of the last RK4 stage of the
     # step ending at t (density of t - dt), dyncomp the force of the step starting at t.
-    assert perr <= (1e-3 if method == "rk4_parity" else 0.1)
+    # rk4_parity also holds the wind of the step start (JEOD): measured 1e-9 m.
+    assert perr <= (1e-6 if method == "rk4_parity" else 0.1)
 
 
 def test_constant_density_drag_matches_hand_formula():

@@ -8,11 +8,12 @@
 use dyncomp_atmos::{met_atmosphere, MetInputs, MetOutput};
 use dyncomp_ephem::De405;
 use dyncomp_frames::{
-    earth_orientation, geodetic_from_ecef, EarthOrientation, ParityEarthOrientation,
+    earth_orientation, geodetic_from_ecef, gmst_seconds_jeod, jeod_ut1_tjt, wrap_two_pi,
+    EarthOrientation, ParityEarthOrientation,
 };
 use dyncomp_gravity::{accel_third_body, accel_third_body_direct, SphericalHarmonics};
 use dyncomp_math::{
-    add, mat_mul, mat_t_vec, mat_vec, norm, scale, sub, transpose, Mat3, Vec3, ZERO3,
+    add, mat_mul, mat_t_vec, mat_vec, norm, rot3, scale, sub, transpose, Mat3, Vec3, ZERO3,
 };
 use dyncomp_time::TimeModel;
 
@@ -46,6 +47,8 @@ pub struct Held {
     pub tau_wrench_struct: Vec3,
     /// Density used by the drag law [kg/m^3] (0 when drag is off).
     pub rho_drag: f64,
+    /// Atmosphere wind at the step start (J2000) [m/s]; `None`: evaluated at every stage.
+    pub wind_j2000: Option<Vec3>,
 }
 
 /// Derived quantities of one derivative evaluation.
@@ -139,6 +142,29 @@ impl Env {
         }
     }
 
+    /// Earth orientation used inside a derivative evaluation. Parity mode: JEOD's per-evaluation
+    /// axial-rotation update, GAST = GMST + EqEq added as angles with GMST from the sidereal
+    /// seconds reduced modulo one day (measured: reproduces JEOD's RUN_3B trajectory to 1.5e-6 m,
+    /// where the seconds-domain GAST of the logged 60-s update gives 1.8e-5 m).
+    pub fn orientation_deriv(&self, t_s: f64) -> EarthOrientation {
+        let mut eo = self.orientation(t_s);
+        if matches!(self.earth, EarthMode::Parity(_)) {
+            let secs = gmst_seconds_jeod(jeod_ut1_tjt(&self.time, t_s));
+            let gmst = (secs % 86400.0) / 240.0 * (std::f64::consts::PI / 180.0);
+            let gast = wrap_two_pi(gmst + eo.eqeq);
+            eo.gmst = gmst;
+            eo.gast = gast;
+            eo.r = rot3(gast);
+            let rnp = mat_mul(&eo.r, &mat_mul(&eo.n, &eo.p));
+            eo.t_j2000_to_ecef = if self.polar.is_some() {
+                mat_mul(&eo.w, &rnp)
+            } else {
+                rnp
+            };
+        }
+        eo
+    }
+
     /// MET V2.0 at the vehicle: geodetic coordinates in the Earth-fixed frame of the current
     /// orientation, UTC truncated Julian date (SCENARIOS.md sec. 6).
     pub fn met_at(&self, t_s: f64, r_j2000: Vec3) -> Result<MetOutput, String> {
@@ -207,7 +233,7 @@ impl Model {
             None => point_mass_accel(self.mu_earth, r),
             Some(f) => {
                 // Field evaluated in the Earth-fixed frame of the current orientation.
-                let t_ecef = self.env.orientation(t_s).t_j2000_to_ecef;
+                let t_ecef = self.env.orientation_deriv(t_s).t_j2000_to_ecef;
                 mat_t_vec(&t_ecef, f.accel_ecef(mat_vec(&t_ecef, r)))
             }
         };
@@ -238,7 +264,11 @@ impl Model {
         // Drag in J2000 with the co-rotating wind w = omega (-y, x, 0) (SCENARIOS.md sec. 7).
         let mut f_aero_j2000 = ZERO3;
         if let Some(d) = self.drag {
-            let wind = [-d.wind_omega_radps * r[1], d.wind_omega_radps * r[0], 0.0];
+            let wind = held.wind_j2000.unwrap_or([
+                -d.wind_omega_radps * r[1],
+                d.wind_omega_radps * r[0],
+                0.0,
+            ]);
             let v_rel = sub(v, wind);
             let vm = norm(v_rel);
             let rho = if d.density == DragDensity::MetEachEval {

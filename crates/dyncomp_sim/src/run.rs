@@ -306,6 +306,7 @@ fn held_at(cfg: &ScenarioConfig, s: &Setup, t: f64, y: &State) -> Result<Held, S
         f_wrench_struct: ZERO3,
         tau_wrench_struct: ZERO3,
         rho_drag: 0.0,
+        wind_j2000: None,
     };
     for w in &s.wrenches {
         if w.t_on_s <= t && t < w.t_off_s {
@@ -330,6 +331,10 @@ fn held_at(cfg: &ScenarioConfig, s: &Setup, t: f64, y: &State) -> Result<Held, S
                 .density_kgpm3;
         }
         _ => {}
+    }
+    // JEOD computes the wind with the density, once per step (SCENARIOS.md sec. 7).
+    if let (Some(d), EarthMode::Parity(_)) = (s.model.drag, &s.model.env.earth) {
+        h.wind_j2000 = Some([-d.wind_omega_radps * y[1], d.wind_omega_radps * y[0], 0.0]);
     }
     Ok(h)
 }
