@@ -16,10 +16,15 @@ pub use run::run;
 pub fn available_models() -> &'static [&'static str] {
     &[
         "point_mass_gravity",
+        "earth_orientation",
+        "spherical_harmonics",
+        "ephemeris_de405",
+        "third_body",
+        "atmosphere_met2",
+        "drag",
         "rotation",
         "wrenches",
         "gravity_gradient_torque",
-        "drag",
     ]
 }
 
