@@ -11,7 +11,7 @@ mod met;
 
 pub use met::{
     met_atmosphere, met_atmosphere_with, met_temperature_profile_k, GeomagneticIndex, MetFlavor,
-    MetInputs, MetOptions, MetOutput, SolarAngles,
+    MetInputs, MetOptions, MetOutput, SolarAngles, MET_TOP_ALTITUDE_M,
 };
 
 /// The one error type of the atmosphere crate.

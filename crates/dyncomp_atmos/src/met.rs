@@ -118,6 +118,9 @@ pub enum GeomagneticIndex {
 pub struct MetOptions {
     pub flavor: MetFlavor,
     pub index: GeomagneticIndex,
+    /// Evaluate the equations above the model's 2500 km upper limit (TM table 1) instead of
+    /// failing. Meant for density that is only logged: the result is an extrapolation.
+    pub extrapolate_above_top: bool,
 }
 
 /// Solar declination and hour angle used by the diurnal term.
@@ -173,6 +176,9 @@ pub struct MetOutput {
 // Public entry points
 // ---------------------------------------------------------------------------------------
 
+/// Upper altitude limit of MET V2.0 [m] (TM table 1).
+pub const MET_TOP_ALTITUDE_M: f64 = 2500.0e3;
+
 /// MET V2.0 density, temperature and composition with JEOD's choices (TM secs. 3.1-3.5).
 pub fn met_atmosphere(inp: &MetInputs) -> Result<MetOutput, AtmosError> {
     met_atmosphere_with(inp, MetOptions::default())
@@ -181,7 +187,12 @@ pub fn met_atmosphere(inp: &MetInputs) -> Result<MetOutput, AtmosError> {
 /// MET V2.0 evaluation with explicit options (TM secs. 3.1-3.5).
 pub fn met_atmosphere_with(inp: &MetInputs, opt: MetOptions) -> Result<MetOutput, AtmosError> {
     let z = inp.alt_geodetic_m / 1000.0;
-    check("alt_geodetic_m", inp.alt_geodetic_m, 90.0e3, 2500.0e3, "m")?;
+    let top_m = if opt.extrapolate_above_top {
+        f64::INFINITY
+    } else {
+        MET_TOP_ALTITUDE_M
+    };
+    check("alt_geodetic_m", inp.alt_geodetic_m, 90.0e3, top_m, "m")?;
     check(
         "lat_geodetic_rad",
         inp.lat_geodetic_rad,

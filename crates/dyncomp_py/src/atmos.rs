@@ -74,7 +74,11 @@ fn options(flavor: &str, index: &str) -> PyResult<MetOptions> {
             )))
         }
     };
-    Ok(MetOptions { flavor, index })
+    Ok(MetOptions {
+        flavor,
+        index,
+        extrapolate_above_top: false,
+    })
 }
 
 /// MET V2.0 at one point: geodetic altitude [m], geodetic latitude [rad], east longitude

@@ -5,7 +5,7 @@
 //! transformation quaternion J2000->body, scalar first (6..10), body rate wrt inertial in
 //! body axes [rad/s] (10..13).
 
-use dyncomp_atmos::{met_atmosphere, MetInputs, MetOutput};
+use dyncomp_atmos::{met_atmosphere_with, MetInputs, MetOptions, MetOutput};
 use dyncomp_ephem::De405;
 use dyncomp_frames::{
     earth_orientation, geodetic_from_ecef, gmst_seconds_jeod, jeod_ut1_tjt, wrap_two_pi,
@@ -168,6 +168,17 @@ impl Env {
     /// MET V2.0 at the vehicle: geodetic coordinates in the Earth-fixed frame of the current
     /// orientation, UTC truncated Julian date (SCENARIOS.md sec. 6).
     pub fn met_at(&self, t_s: f64, r_j2000: Vec3) -> Result<MetOutput, String> {
+        self.met_with(t_s, r_j2000, false)
+    }
+
+    /// MET for a density that is only logged (drag off): above the model's 2500 km top the
+    /// equations are evaluated anyway (an extrapolation, recorded in the log metadata) rather
+    /// than stopping a run whose dynamics do not depend on it.
+    pub fn met_logged_only(&self, t_s: f64, r_j2000: Vec3) -> Result<MetOutput, String> {
+        self.met_with(t_s, r_j2000, true)
+    }
+
+    fn met_with(&self, t_s: f64, r_j2000: Vec3, extrapolate: bool) -> Result<MetOutput, String> {
         let Some(m) = &self.met else {
             return Err("atmosphere model is \"none\" but MET was requested".into());
         };
@@ -182,7 +193,11 @@ impl Env {
             f107_avg: m.f107_avg,
             ap: m.ap,
         };
-        met_atmosphere(&inp).map_err(|e| format!("MET at t = {t_s} s: {e}"))
+        let opt = MetOptions {
+            extrapolate_above_top: extrapolate,
+            ..MetOptions::default()
+        };
+        met_atmosphere_with(&inp, opt).map_err(|e| format!("MET at t = {t_s} s: {e}"))
     }
 
     /// Geocentric Sun and Moon from DE405 at TT (JEOD's ephemeris time argument).

@@ -9,6 +9,7 @@ use crate::kernels::{
 };
 use crate::model::{split, Drag, DragDensity, EarthMode, Env, Held, MetSettings, Model, State};
 use crate::{RunOutput, RunStats, SimError};
+use dyncomp_atmos::MET_TOP_ALTITUDE_M;
 use dyncomp_dynamics::{dop853_integrate, rk4_step, Dop853Settings};
 use dyncomp_ephem::De405;
 use dyncomp_frames::{check_ellipsoid, geodetic_from_ecef, ParityEarthOrientation};
@@ -81,6 +82,9 @@ struct Setup {
     n_log: usize,
     r_eq_m: f64,
     flattening_inv: f64,
+    /// First log time and highest geodetic altitude at which a logged-only MET density was
+    /// extrapolated above the model's top.
+    met_extrapolated: Option<(f64, f64)>,
 }
 
 /// Initial J2000->body matrix and inertial body rate of the contract (SCENARIOS.md 10.3, 10.4).
@@ -213,6 +217,7 @@ fn setup(cfg: &ScenarioConfig) -> Result<Setup, SimError> {
         n_log,
         r_eq_m: cfg.earth.r_eq_m,
         flattening_inv: cfg.earth.flattening_inv,
+        met_extrapolated: None,
     })
 }
 
@@ -408,15 +413,20 @@ fn log_row(
         log.put3("r_moon_j2000", "_m", sm.r_moon);
     }
     if s.model.env.met.is_some() {
-        let m = s
-            .model
-            .env
-            .met_at(t, r)
-            .map_err(|e| SimError::Integration {
-                scenario: cfg.id.clone(),
-                t_s: t,
-                reason: e,
-            })?;
+        let m = if s.model.drag.is_some() {
+            s.model.env.met_at(t, r)
+        } else {
+            s.model.env.met_logged_only(t, r)
+        }
+        .map_err(|e| SimError::Integration {
+            scenario: cfg.id.clone(),
+            t_s: t,
+            reason: e,
+        })?;
+        if alt > MET_TOP_ALTITUDE_M {
+            let (t0, top) = s.met_extrapolated.unwrap_or((t, alt));
+            s.met_extrapolated = Some((t0, top.max(alt)));
+        }
         log.put("rho_kgpm3", m.density_kgpm3);
         log.put("temp_K", m.temperature_k);
     }
@@ -630,7 +640,17 @@ pub fn run(cfg: &ScenarioConfig) -> Result<RunOutput, SimError> {
     }
     stats.derivative_evaluations = s.model.evaluations;
     let constants = constants(cfg);
-    let models = describe_models(cfg);
+    let mut models = describe_models(cfg);
+    if let Some((t0, top)) = s.met_extrapolated {
+        models.push((
+            "atmosphere.extrapolated".into(),
+            format!(
+                "logged MET density and temperature are extrapolations above the model's \
+                 2500 km top from t = {t0} s on (highest altitude {:.0} km); drag is off",
+                top / 1000.0
+            ),
+        ));
+    }
     Ok(RunOutput {
         columns: log.cols,
         constants_start: constants.clone(),
