@@ -248,3 +248,53 @@ def test_pitch_scaling_helper_is_faithful(logs):
     assert d < 1e-12
     cfg = load_scenario("RUN_10A").to_engine_config("reference")
     assert cfg["initial_state"]["attitude_sequence"] == "roll_pitch_yaw"
+
+
+# ------------------------------------------------------------------- suite integration
+def test_suite_reports_the_checks_and_fails_on_a_failing_check(tmp_path, capsys, monkeypatch):
+    import json
+    import xml.etree.ElementTree as ET
+
+    from dyncomp.suite import suite_main
+
+    out = tmp_path / "ok"
+    assert suite_main(str(out), ["RUN_8A", "RUN_8B"], None) == 0
+    text = capsys.readouterr().out
+    print(text[-1500:])
+    assert "TC8.inertial_constant" in text and "analytic checks passed, 0 failed" in text
+    doc = json.loads((out / "summary.json").read_text())
+    got = {(c["id"], c["federate"]) for c in doc["analytic_checks"]}
+    assert got == {
+        (cid, fed)
+        for cid in ("TC8.inertial_constant", "TC8.lvlh_nearly_constant")
+        for fed in ("reference", "reference-parity")
+    }
+    assert doc["passed"] is True
+    suites = ET.parse(out / "junit.xml").getroot().findall("testsuite")
+    chk = [s for s in suites if s.get("name") == "analytic checks"]
+    assert len(chk) == 1 and chk[0].get("tests") == "4" and chk[0].get("skipped") == "2"
+    html_text = (out / "report.html").read_text()
+    assert "<h2 id='analytic-checks'>Analytic checks</h2>" in html_text
+    assert html_text.index("Overview") < html_text.index("Analytic checks")
+
+    # a pass check that fails makes the suite fail (tolerance below any achievable value)
+    monkeypatch.setattr(ck, "TC8_TOL_RAD", -1.0)
+    bad = tmp_path / "bad"
+    assert suite_main(str(bad), ["RUN_8A"], None) == 1
+    text = capsys.readouterr().out
+    assert "analytic checks passed, 2 failed" in text
+    doc = json.loads((bad / "summary.json").read_text())
+    assert doc["passed"] is False and doc["analytic_checks_passed"] is False
+    assert len(ET.parse(bad / "junit.xml").getroot().findall(".//failure")) == 2
+
+
+def test_suite_html_has_the_tc10_table_and_plot(tmp_path, capsys):
+    from dyncomp.suite import suite_main
+
+    assert suite_main(str(tmp_path), ["PAPER_10A"], None) == 0
+    capsys.readouterr()
+    text = (tmp_path / "report.html").read_text()
+    assert "TC10 gravity-gradient libration: measured vs exact vs linear" in text
+    assert text.count("<img alt='libration PAPER_10A'") == 1
+    for q in ("pitch period [s]", "out-of-plane amplitude [deg]"):
+        assert text.count(f"<td>{q}</td>") == 2  # reference and reference-parity

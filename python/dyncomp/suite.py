@@ -7,6 +7,10 @@ Pairs compared for each scenario:
 - reference vs reference-parity (the fast integrator against the JEOD-parity one);
 - reference and reference-parity vs JEOD's logged rows, when ``--jeod-dir`` points at a folder of
   JEOD/Trick ASCII logs named ``<RUN>_log_state_ASCII.csv``.
+
+Then the analytic checks of CRITERIA.md (:mod:`dyncomp.analytic.checks`) run on the logs of each
+reference federate (reference and reference-parity) for the scenarios run; a failing pass check
+fails the suite like a failing comparison.
 """
 
 from __future__ import annotations
@@ -29,18 +33,25 @@ class SuiteOutcome:
     results: list = field(default_factory=list)
     skipped: list[tuple[str, str]] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
+    checks: list = field(default_factory=list)
 
     @property
     def passed(self) -> bool:
-        return all(r.passed for r in self.results) and bool(self.results)
+        return (
+            all(r.passed for r in self.results)
+            and bool(self.results)
+            and all(c.passed for c in self.checks)
+        )
 
 
 class Progress:
     """A one-line progress bar on a terminal, plain lines otherwise."""
 
-    def __init__(self, total: int, stream: TextIO = sys.stderr) -> None:
+    def __init__(self, total: int, stream: TextIO | None = None) -> None:
         self.total = max(total, 1)
         self.done = 0
+        # resolved at call time: sys.stderr may be replaced (pytest capture) after import
+        stream = sys.stderr if stream is None else stream
         self.stream = stream
         self.tty = hasattr(stream, "isatty") and stream.isatty()
 
@@ -57,6 +68,10 @@ class Progress:
         else:
             self.stream.write(line + "\n")
         self.stream.flush()
+
+
+#: the federates whose logs the analytic checks are run on
+CHECK_FEDERATES = ("reference", "reference-parity")
 
 
 def _analytic_applies(scenario) -> bool:
@@ -80,8 +95,9 @@ def run_suite(
     out_dir: Path,
     scenario_ids: Iterable[str] | None = None,
     jeod_dir: Path | None = None,
-    stream: TextIO = sys.stderr,
+    stream: TextIO | None = None,
 ) -> SuiteOutcome:
+    from dyncomp.analytic.checks import run_checks
     from dyncomp.compare import compare_logs
     from dyncomp.importers.jeod import import_jeod_csv
     from dyncomp.report import write_html, write_json, write_junit
@@ -102,6 +118,7 @@ def run_suite(
             feds.append("analytic")
         plan.append((scenario, feds))
     progress = Progress(sum(len(f) for _, f in plan), stream)
+    check_logs: dict[tuple[str, str], FederateLog] = {}
     for scenario, feds in plan:
         logs: dict[str, FederateLog] = {}
         for fed in feds:
@@ -110,6 +127,8 @@ def run_suite(
             outcome.timings[f"{scenario.id}.{fed}"] = time.perf_counter() - t0
             write_log(log, out_dir / "logs" / f"{scenario.id}.{fed}.parquet")
             logs[fed] = log
+            if fed in CHECK_FEDERATES:
+                check_logs[(scenario.id, fed)] = log
             progress.step(f"{scenario.id} {fed} ({outcome.timings[f'{scenario.id}.{fed}']:.1f} s)")
         pairs = [("reference", "reference-parity")]
         if "analytic" in logs:
@@ -121,9 +140,16 @@ def run_suite(
                 pairs += [("reference", "jeod"), ("reference-parity", "jeod")]
         for a, b in pairs:
             outcome.results.append(compare_logs(logs[a], logs[b]))
-    write_json(outcome.results, out_dir / "summary.json")
-    write_junit(outcome.results, out_dir / "junit.xml")
-    write_html(outcome.results, out_dir / "report.html", title="dyncomp suite")
+    ran = [sc.id for sc, _ in plan]
+    for fed in CHECK_FEDERATES:
+        t0 = time.perf_counter()
+        outcome.checks += run_checks(ran, fed, check_logs)
+        outcome.timings[f"analytic_checks.{fed}"] = time.perf_counter() - t0
+    write_json(outcome.results, out_dir / "summary.json", checks=outcome.checks)
+    write_junit(outcome.results, out_dir / "junit.xml", checks=outcome.checks)
+    write_html(
+        outcome.results, out_dir / "report.html", title="dyncomp suite", checks=outcome.checks
+    )
     return outcome
 
 
@@ -133,12 +159,17 @@ def suite_main(out_dir: str, scenarios: list[str] | None, jeod_dir: str | None) 
     except DyncompInputError as exc:
         print(f"dyncomp suite: {exc}", file=sys.stderr)
         return 2
-    from dyncomp.report import render_terminal
+    from dyncomp.report import format_checks, render_terminal
 
     print(render_terminal(outcome.results))
+    print(format_checks(outcome.checks))
     for sid, why in outcome.skipped:
         print(f"not run: {sid}: {why}")
     print(f"report: {Path(out_dir) / 'report.html'}")
     n_pass = sum(r.passed for r in outcome.results)
     print(f"{n_pass} comparisons passed, {len(outcome.results) - n_pass} failed")
+    if outcome.checks:
+        c_fail = sum(not c.passed for c in outcome.checks)
+        c_pass = sum(c.status == "PASS" for c in outcome.checks)
+        print(f"{c_pass} analytic checks passed, {c_fail} failed")
     return 0 if outcome.passed else 1

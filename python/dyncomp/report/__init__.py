@@ -81,12 +81,63 @@ def format_table(results: Sequence[ComparisonResult]) -> str:
 #: the name the suite uses
 render_terminal = format_table
 
+
+def _check_row(c) -> list[str]:
+    def val(x):
+        return "-" if x is None else f"{x:.6g}"
+
+    tol = "-" if c.tolerance is None else f"{c.tolerance:.3g} {c.unit}"
+    err = "-" if c.error is None else f"{c.error:.3e}"
+    return [
+        c.id,
+        c.scenario,
+        c.federate,
+        f"{val(c.value)} {c.unit}",
+        val(c.expected),
+        err,
+        tol,
+        c.status,
+    ]
+
+
+_CHECK_HEAD = [
+    "check",
+    "scenario",
+    "federate",
+    "value",
+    "expected",
+    "|error|",
+    "tolerance",
+    "status",
+]
+
+
+def format_checks(checks: Sequence) -> str:
+    """Plain-text table of analytic checks (:class:`dyncomp.analytic.checks.CheckResult`)."""
+    if not checks:
+        return "== analytic checks: none of the scenarios run has one"
+    rows = [_CHECK_HEAD, *(_check_row(c) for c in checks)]
+    w = [max(len(row[j]) for row in rows) for j in range(len(_CHECK_HEAD))]
+    out = ["== analytic checks (CRITERIA.md, analytic references)"]
+    for i, row in enumerate(rows):
+        out.append("   " + "  ".join(cell.ljust(w[j]) for j, cell in enumerate(row)).rstrip())
+        if i == 0:
+            out.append("   " + "  ".join("-" * x for x in w))
+    n_pass = sum(c.status == PASS for c in checks)
+    n_fail = sum(c.status == FAIL for c in checks)
+    n_info = sum(c.status == INFO for c in checks)
+    out.append(f"== analytic checks: {n_pass} passed, {n_fail} failed, {n_info} informational")
+    return "\n".join(out)
+
+
 # ------------------------------------------------------------------------------ JSON
 
 
-def results_to_dict(results: Sequence[ComparisonResult]) -> dict:
+def results_to_dict(results: Sequence[ComparisonResult], checks: Sequence | None = None) -> dict:
+    """The JSON document; with ``checks`` (analytic checks) also an ``analytic_checks`` list,
+    and ``passed`` then requires every pass check to pass too."""
     by = _grouped(results)
-    return {
+    doc = {
         "overview": [
             {"scenario": r.scenario, "criteria_set": r.criteria_set, "status": r.status}
             for r in results
@@ -94,19 +145,55 @@ def results_to_dict(results: Sequence[ComparisonResult]) -> dict:
         "passed": all(r.passed for r in results),
         "scenarios": {sc: [r.to_dict() for r in rs] for sc, rs in by.items()},
     }
+    if checks is not None:
+        doc["analytic_checks"] = [c.to_dict() for c in checks]
+        doc["analytic_checks_passed"] = all(c.passed for c in checks)
+        doc["passed"] = doc["passed"] and doc["analytic_checks_passed"]
+    return doc
 
 
-def write_json(results: Sequence[ComparisonResult], path: str | Path) -> None:
-    """All results (with difference series) as one JSON document; atomic."""
-    atomic_write_text(path, json.dumps(results_to_dict(results), indent=1, allow_nan=False))
+def write_json(
+    results: Sequence[ComparisonResult], path: str | Path, checks: Sequence | None = None
+) -> None:
+    """All results (with difference series) and the analytic checks as one JSON document;
+    atomic."""
+    atomic_write_text(path, json.dumps(results_to_dict(results, checks), indent=1, allow_nan=False))
 
 
 # ------------------------------------------------------------------------------ JUnit
 
 
-def write_junit(results: Sequence[ComparisonResult], path: str | Path) -> None:
+def _junit_checks(root: ET.Element, checks: Sequence) -> None:
+    suite = ET.SubElement(
+        root,
+        "testsuite",
+        name="analytic checks",
+        tests=str(len(checks)),
+        failures=str(sum(c.status == FAIL for c in checks)),
+        errors="0",
+        skipped=str(sum(c.status == INFO for c in checks)),
+    )
+    for c in checks:
+        tc = ET.SubElement(suite, "testcase", classname=f"{c.scenario}.{c.federate}", name=c.id)
+        msg = (
+            f"value {c.value} {c.unit}; expected {c.expected}; |error| {c.error}; tolerance "
+            f"{c.tolerance}"
+        )
+        if c.status == FAIL:
+            ET.SubElement(
+                tc, "failure", message=msg, type="tolerance"
+            ).text = f"{c.description}: {msg}"
+        elif c.status == INFO:
+            ET.SubElement(tc, "skipped", message=f"informational: {msg}")
+        ET.SubElement(tc, "system-out").text = f"{c.description}: {msg}"
+
+
+def write_junit(
+    results: Sequence[ComparisonResult], path: str | Path, checks: Sequence | None = None
+) -> None:
     """One testsuite per comparison, one testcase per criterion; failures and skipped
-    (not comparable / informational) elements carry the numbers; atomic."""
+    (not comparable / informational) elements carry the numbers; the analytic checks, when
+    given, are one more testsuite "analytic checks"; atomic."""
     root = ET.Element("testsuites", name="dyncomp")
     for r in results:
         fails = sum(c.status == FAIL for c in r.results)
@@ -144,6 +231,8 @@ def write_junit(results: Sequence[ComparisonResult], path: str | Path) -> None:
             elif c.status == INFO:
                 ET.SubElement(tc, "skipped", message=f"informational: {msg}")
             ET.SubElement(tc, "system-out").text = msg
+    if checks:
+        _junit_checks(root, checks)
     data = ET.tostring(root, encoding="utf-8", xml_declaration=True)
     atomic_write_bytes(path, data)
 
@@ -204,11 +293,127 @@ td,th{border:1px solid #bbb;padding:2px 8px;font-size:90%;text-align:left}
 .INFO{background:#eef}"""
 
 
+def _libration_png(c) -> bytes:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7.0, 2.8), dpi=80)
+    for name, y in (c.series or {}).items():
+        ax.plot(c.times_s, y, ".-", ms=2, lw=0.8, label=name)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("angle [deg]")
+    ax.set_title(f"{c.scenario} ({c.federate}): libration in LVLH", fontsize=9)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    return buf.getvalue()
+
+
+#: TC10 table rows: (label, unit, measured key, pendulum key, integration key, linear keys)
+_TC10_ROWS = (
+    (
+        "pitch period",
+        "s",
+        "pitch_period_measured_s",
+        "pitch_period_pendulum_s",
+        "pitch_period_exact_integration_s",
+        ("pitch_period_linear_s",),
+    ),
+    (
+        "pitch amplitude",
+        "deg",
+        "pitch_amplitude_measured_deg",
+        "pitch_amplitude_pendulum_deg",
+        "pitch_amplitude_exact_integration_deg",
+        ("pitch_amplitude_linear_deg",),
+    ),
+    (
+        "out-of-plane period",
+        "s",
+        "oop_period_measured_s",
+        None,
+        "oop_period_exact_integration_s",
+        ("oop_period_linear_coupled_s", "oop_period_linear_uncoupled_s"),
+    ),
+    (
+        "out-of-plane amplitude",
+        "deg",
+        "oop_amplitude_measured_deg",
+        None,
+        "oop_amplitude_exact_integration_deg",
+        ("oop_amplitude_linear_deg",),
+    ),
+)
+
+
+def _checks_html(checks: Sequence) -> list[str]:
+    e = html.escape
+    parts = ["<h2 id='analytic-checks'>Analytic checks</h2>"]
+    if not checks:
+        return [*parts, "<p>None of the scenarios run has an analytic check.</p>"]
+    n_fail = sum(c.status == FAIL for c in checks)
+    parts.append(
+        f"<p>{sum(c.status == PASS for c in checks)} passed, {n_fail} failed, "
+        f"{sum(c.status == INFO for c in checks)} informational (CRITERIA.md, analytic "
+        "references; docs/models/analytic_checks.md)</p>"
+        "<table><tr>" + "".join(f"<th>{h}</th>" for h in _CHECK_HEAD) + "<th>description</th></tr>"
+    )
+    for c in checks:
+        parts.append(
+            f"<tr class='{c.status}'>"
+            + "".join(f"<td>{e(x)}</td>" for x in _check_row(c))
+            + f"<td>{e(c.description)}</td></tr>"
+        )
+    parts.append("</table>")
+    tc10 = [c for c in checks if c.id == "TC10.pitch_period"]
+    if tc10:
+        parts.append(
+            "<h3>TC10 gravity-gradient libration: measured vs exact vs linear</h3>"
+            "<p>exact: the nonlinear pendulum (elliptic integral) for the pitch, an independent "
+            "scipy integration of orbit and rigid body for both angles (same estimator as the "
+            "log); linear: T/sqrt(3k) for the pitch, T/sqrt(1+3k) (roll-yaw coupled) and "
+            "T/(2 sqrt k) (the paper's) for the out-of-plane motion.</p>"
+            "<table><tr><th>scenario</th><th>federate</th><th>quantity</th><th>measured</th>"
+            "<th>exact: pendulum</th><th>exact: integration</th><th>linear</th></tr>"
+        )
+        for c in tc10:
+            d = c.details
+            for label, unit, km, kp, ki, kl in _TC10_ROWS:
+                lin = " / ".join(f"{d[k]:.5g}" for k in kl)
+                pend = f"{d[kp]:.6g}" if kp else "-"
+                parts.append(
+                    f"<tr><td>{e(c.scenario)}</td><td>{e(c.federate)}</td><td>{label} [{unit}]"
+                    f"</td><td>{d[km]:.6g}</td><td>{pend}</td><td>{d[ki]:.6g}</td>"
+                    f"<td>{lin}</td></tr>"
+                )
+        parts.append("</table>")
+        plotted = set()
+        for c in tc10:
+            if c.scenario in plotted or c.times_s is None or not c.series:
+                continue
+            plotted.add(c.scenario)
+            b64 = base64.b64encode(_libration_png(c)).decode("ascii")
+            parts.append(
+                f"<h4>{e(c.scenario)}: pitch and out-of-plane angles ({e(c.federate)})</h4>"
+                f"<img alt='libration {e(c.scenario)}' src='data:image/png;base64,{b64}'>"
+            )
+    return parts
+
+
 def write_html(
-    results: Sequence[ComparisonResult], path: str | Path, title: str = "dyncomp report"
+    results: Sequence[ComparisonResult],
+    path: str | Path,
+    title: str = "dyncomp report",
+    checks: Sequence | None = None,
 ) -> None:
-    """Overview table, then per scenario and comparison a summary table and, per criterion
-    with a time series, a plot of the difference with the tolerance line (PNG, base64)."""
+    """Overview table, the analytic checks (when given: table, TC10 libration table and
+    plots), then per scenario and comparison a summary table and, per criterion with a time
+    series, a plot of the difference with the tolerance line (PNG, base64)."""
     e = html.escape
     parts = [
         f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{e(title)}</title>"
@@ -223,6 +428,8 @@ def write_html(
             f"<td>{e(r.summary_line())}</td></tr>"
         )
     parts.append("</table>")
+    if checks is not None:
+        parts += _checks_html(checks)
     for sc, rs in _grouped(results).items():
         parts.append(f"<h2>{e(sc)}</h2>")
         for k, r in enumerate(rs):
@@ -259,6 +466,7 @@ def write_html(
 
 
 __all__ = [
+    "format_checks",
     "format_table",
     "render_terminal",
     "results_to_dict",
