@@ -16,8 +16,8 @@ axisymmetric body's libration.
 
 Expectations, with n the mean motion and k = (I_t - I_a) / I_t:
 
-* linear pitch: T_orb / sqrt(3 k) (Kaplan, *Modern Spacecraft Dynamics and Control*, 1976,
-  sec. 5.2; Hughes, *Spacecraft Attitude Dynamics*, 1986, sec. 9.3);
+* linear pitch: T_orb / sqrt(3 k) (Hughes, *Spacecraft Attitude Dynamics*, 1986, ch. 9,
+  gravitational stabilisation: linearised pitch and roll-yaw equations in LVLH);
 * linear out of plane, uncoupled (the paper's and CRITERIA.md's figure): T_orb / (2 sqrt(k));
 * linear out of plane with the roll-yaw coupling kept (Hughes' linearised roll-yaw equations
   with I_x = I_y = I_t, I_z = I_a about the local vertical: the yaw equation integrates to
@@ -25,8 +25,8 @@ Expectations, with n the mean motion and k = (I_t - I_a) / I_t:
   const, i.e. omega^2 = n^2 (1 + 3 k)): T_orb / sqrt(1 + 3 k);
 * exact pitch for a circular orbit: theta'' = -(3/2) n^2 k sin(2 theta), a pendulum in
   2 theta; amplitude from the energy, period 4 K(sin^2 theta_max) / sqrt(3 k n^2) with K the
-  complete elliptic integral of the first kind (Lawden, *Elliptic Functions and Applications*,
-  1989, sec. 5.2);
+  complete elliptic integral of the first kind (the simple pendulum's exact period,
+  T = 4 K(m) / w0 with m = sin^2(phi_max / 2));
 * exact, for any orbit: :func:`integrate_libration`, an independent integration (scipy DOP853,
   rtol 1e-12) of the two-body orbit and Euler's rigid-body equations with the torque
   3 mu / r^5 (r_b x I r_b), measured with the same estimator as the log.
@@ -272,8 +272,8 @@ def integrate_libration(
     cfg: dict, times_s: np.ndarray, rtol: float = 1e-12
 ) -> dict[str, np.ndarray]:
     """Independent integration (scipy DOP853) of the two-body orbit and the rigid body under
-    the point-mass gravity-gradient torque tau = 3 mu / r^5 (r_b x I r_b) (Hughes 1986, eq.
-    8.22); the attitude is carried as the 9 elements of T_j2000_body with T' = -[w]x T.
+    the point-mass gravity-gradient torque tau = 3 mu / r^5 (r_b x I r_b) (SCENARIOS.md sec. 9,
+    the spherical-field form); the attitude is carried as the 9 elements of T_j2000_body with T' = -[w]x T.
     Returns r (n,3), v (n,3), T (n,3,3), w (n,3) at times_s."""
     from scipy.integrate import solve_ivp
 
@@ -370,6 +370,13 @@ def orbit_period(cfg: dict) -> tuple[float, float, float]:
     return 2.0 * math.pi / n, n, float(ecc)
 
 
+def _body_x_lvlh(cfg: dict) -> np.ndarray:
+    from dyncomp.compare.rotations import euler_to_mat
+
+    st = cfg["initial_state"]
+    return euler_to_mat(np.asarray(st["attitude_angles_rad"], float), st["attitude_sequence"])[0][0]
+
+
 def analyse_libration(log, cfg: dict) -> LibrationAnalysis:
     """Measure a TC10 log and compute every expectation (module docstring)."""
     t, pitch, oop = log_libration_angles(log)
@@ -408,10 +415,3 @@ def analyse_libration(log, cfg: dict) -> LibrationAnalysis:
         pitch_rad=pitch,
         oop_rad=oop,
     )
-
-
-def _body_x_lvlh(cfg: dict) -> np.ndarray:
-    from dyncomp.compare.rotations import euler_to_mat
-
-    st = cfg["initial_state"]
-    return euler_to_mat(np.asarray(st["attitude_angles_rad"], float), st["attitude_sequence"])[0][0]
