@@ -175,7 +175,7 @@ def test_run6b_aero_force_is_that_of_the_last_stage(runs, jeod):
     for i, t in enumerate(j.t):
         if t <= 0.0 or t > 300.0:
             continue
-        k = int(round(t / h))
+        k = round(float(t) / h)
         assert abs(c["t_s"][k] - t) < 1e-9
         held = drag_struct(c["rho_kgpm3"][k - 1], r[k - 1], v[k], T[k])
         nf = np.linalg.norm(fj[i])
