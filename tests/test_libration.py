@@ -105,6 +105,36 @@ def test_linear_theory_reproduces_the_published_periods():
     assert abs(typ["out_of_plane_uncoupled_s"] - 2823.07) < 0.01
 
 
+@pytest.mark.parametrize("yaw_deg", [1.0, -2.0])
+def test_coupled_linear_out_of_plane_theory_vs_integration(yaw_deg):
+    """Pitch at its equilibrium, only an out-of-plane tilt, circular orbit: the roll-yaw
+    coupled linear theory (period T/sqrt(1+3k), mean and amplitude from the conserved spin)
+    against the independent integration; the uncoupled T/(2 sqrt k) is 0.5 % off."""
+    cfg = load_scenario("PAPER_10A").to_engine_config("reference")
+    cfg["initial_state"]["attitude_angles_rad"] = [0.0, 0.5 * math.pi, math.radians(yaw_deg)]
+    t_orb, n, ecc = lib.orbit_period(cfg)
+    lin = lib.linear_out_of_plane(cfg, K_CYL, n)
+    periods = lib.linear_periods(t_orb, K_CYL)
+    ref = lib.integrate_libration(cfg, T_LOG)
+    _, oop = lib.libration_angles(ref["r"], ref["v"], ref["T"])
+    fit = lib.fit_oscillation(T_LOG, oop, periods["out_of_plane_coupled_s"])
+    e_p = fit.period_s / periods["out_of_plane_coupled_s"] - 1
+    e_a = fit.amplitude / lin["amplitude_rad"] - 1
+    e_m = fit.offset / lin["mean_rad"] - 1
+    e_u = fit.period_s / periods["out_of_plane_uncoupled_s"] - 1
+    print(
+        f"yaw {yaw_deg} deg (e {ecc:.1e}): period {fit.period_s:.3f} s vs coupled "
+        f"{periods['out_of_plane_coupled_s']:.3f} ({e_p:+.1e}), uncoupled "
+        f"{periods['out_of_plane_uncoupled_s']:.3f} ({e_u:+.1e}); amplitude "
+        f"{math.degrees(fit.amplitude):.6f} vs {math.degrees(lin['amplitude_rad']):.6f} deg "
+        f"({e_a:+.1e}); mean {math.degrees(fit.offset):.6f} vs "
+        f"{math.degrees(lin['mean_rad']):.6f} deg ({e_m:+.1e})"
+    )
+    assert abs(e_p) < 2e-4 * max(1.0, yaw_deg**2)
+    assert abs(e_a) < 1e-3 and abs(e_m) < 1e-2
+    assert abs(e_u) > 4e-3
+
+
 TC10 = ("PAPER_10A", "RUN_10A", "RUN_10B", "RUN_10C", "RUN_10D")
 
 
@@ -148,7 +178,8 @@ def test_libration_periods_and_amplitudes(analyses, sid):
         f"{s['oop_period_linear_coupled_s']:.3f} | linear T/(2 sqrt k) "
         f"{s['oop_period_linear_uncoupled_s']:.3f}\n"
         f"  out-of-plane amplitude: measured {s['oop_amplitude_measured_deg']:.5f} deg | "
-        f"integration {s['oop_amplitude_exact_integration_deg']:.5f} | linear "
+        f"integration {s['oop_amplitude_exact_integration_deg']:.5f} | linear coupled "
+        f"{s['oop_amplitude_linear_coupled_deg']:.5f} | initial offset "
         f"{s['oop_amplitude_linear_deg']:.5f}"
     )
     rel = {

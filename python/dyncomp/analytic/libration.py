@@ -268,6 +268,38 @@ def initial_pitch_rate(cfg: dict) -> tuple[float, float]:
     return theta0, float(thetadot0)
 
 
+def linear_out_of_plane(cfg: dict, k: float, n_radps: float) -> dict[str, float]:
+    """Linear roll-yaw (coupled) out-of-plane motion of the axisymmetric body from t = 0.
+
+    Hughes' linearised roll-yaw equations with I_x = I_y = I_t, I_z = I_a (module docstring):
+    the spin s = w . u about the symmetry axis is conserved, and the out-of-plane angle obeys
+    phi'' + w^2 phi = w^2 phi_c with w^2 = n^2 (1 + 3 k) and the mean
+    phi_c = -n I_a s / (I_t w^2) = -(1 - k) s / (n (1 + 3 k)); the amplitude about that mean
+    is sqrt((phi0 - phi_c)^2 + (phi0' / w)^2)."""
+    from dyncomp.compare.rotations import euler_to_mat
+
+    st = cfg["initial_state"]
+    t_lvlh_body = euler_to_mat(
+        np.asarray(st["attitude_angles_rad"], float), st["attitude_sequence"]
+    )[0]
+    u = t_lvlh_body[0]
+    _t0, w_body = initial_rotation(cfg)
+    spin = float(w_body[0])  # w . u in body axes (u = body X)
+    w_rel_lvlh = t_lvlh_body.T @ np.asarray(st["rate_body_radps"], float)
+    udot = np.cross(w_rel_lvlh, u)
+    phi0 = math.asin(float(np.clip(u[1], -1.0, 1.0)))
+    phidot0 = float(udot[1]) / math.cos(phi0)
+    w = n_radps * math.sqrt(1.0 + 3.0 * k)
+    phi_c = -(1.0 - k) * spin / (n_radps * (1.0 + 3.0 * k))
+    return {
+        "phi0_rad": phi0,
+        "phidot0_radps": phidot0,
+        "spin_radps": spin,
+        "mean_rad": phi_c,
+        "amplitude_rad": math.hypot(phi0 - phi_c, phidot0 / w),
+    }
+
+
 def integrate_libration(
     cfg: dict, times_s: np.ndarray, rtol: float = 1e-12
 ) -> dict[str, np.ndarray]:
@@ -326,7 +358,8 @@ class LibrationAnalysis:
     pendulum_period_s: float
     pendulum_amplitude_rad: float
     linear_pitch_amplitude_rad: float
-    linear_oop_amplitude_rad: float
+    linear_oop_amplitude_rad: float  # the initial offset (the paper's amplitude)
+    linear_coupled_oop: dict
     forced_pitch_amplitude_rad: float
     times_s: np.ndarray
     pitch_rad: np.ndarray
@@ -353,6 +386,10 @@ class LibrationAnalysis:
             "oop_amplitude_measured_deg": math.degrees(self.measured_oop.amplitude),
             "oop_amplitude_exact_integration_deg": math.degrees(self.exact_oop.amplitude),
             "oop_amplitude_linear_deg": math.degrees(self.linear_oop_amplitude_rad),
+            "oop_amplitude_linear_coupled_deg": math.degrees(
+                self.linear_coupled_oop["amplitude_rad"]
+            ),
+            "oop_offset_linear_coupled_deg": math.degrees(self.linear_coupled_oop["mean_rad"]),
             "oop_offset_measured_deg": math.degrees(self.measured_oop.offset),
         }
         return d
@@ -370,13 +407,6 @@ def orbit_period(cfg: dict) -> tuple[float, float, float]:
     return 2.0 * math.pi / n, n, float(ecc)
 
 
-def _body_x_lvlh(cfg: dict) -> np.ndarray:
-    from dyncomp.compare.rotations import euler_to_mat
-
-    st = cfg["initial_state"]
-    return euler_to_mat(np.asarray(st["attitude_angles_rad"], float), st["attitude_sequence"])[0][0]
-
-
 def analyse_libration(log, cfg: dict) -> LibrationAnalysis:
     """Measure a TC10 log and compute every expectation (module docstring)."""
     t, pitch, oop = log_libration_angles(log)
@@ -387,7 +417,7 @@ def analyse_libration(log, cfg: dict) -> LibrationAnalysis:
     p_pend, a_pend = pendulum_pitch(n, k, theta0, thetadot0)
     w_p = math.sqrt(3.0 * k) * n
     a_lin = math.hypot(theta0, thetadot0 / w_p)
-    oop0 = math.asin(float(np.clip(_body_x_lvlh(cfg)[1], -1.0, 1.0)))  # initial out-of-plane angle
+    oop_lin = linear_out_of_plane(cfg, k, n)
     # forcing at the orbit rate in an eccentric orbit; the fit removes it
     known = (t_orb, 0.5 * t_orb) if ecc > 1e-4 else ()
     meas_p = fit_oscillation(t, pitch, lin["pitch_s"], known)
@@ -409,7 +439,8 @@ def analyse_libration(log, cfg: dict) -> LibrationAnalysis:
         pendulum_period_s=p_pend,
         pendulum_amplitude_rad=a_pend,
         linear_pitch_amplitude_rad=a_lin,
-        linear_oop_amplitude_rad=abs(oop0),
+        linear_oop_amplitude_rad=abs(oop_lin["phi0_rad"]),
+        linear_coupled_oop=oop_lin,
         forced_pitch_amplitude_rad=2.0 * ecc / (3.0 * k - 1.0),
         times_s=t,
         pitch_rad=pitch,

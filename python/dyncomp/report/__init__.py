@@ -346,7 +346,7 @@ _TC10_ROWS = (
         "oop_amplitude_measured_deg",
         None,
         "oop_amplitude_exact_integration_deg",
-        ("oop_amplitude_linear_deg",),
+        ("oop_amplitude_linear_coupled_deg", "oop_amplitude_linear_deg"),
     ),
 )
 
@@ -377,7 +377,8 @@ def _checks_html(checks: Sequence) -> list[str]:
             "<p>exact: the nonlinear pendulum (elliptic integral) for the pitch, an independent "
             "scipy integration of orbit and rigid body for both angles (same estimator as the "
             "log); linear: T/sqrt(3k) for the pitch, T/sqrt(1+3k) (roll-yaw coupled) and "
-            "T/(2 sqrt k) (the paper's) for the out-of-plane motion.</p>"
+            "T/(2 sqrt k) (the paper's) for the out-of-plane period, the roll-yaw coupled "
+            "amplitude and the initial offset (the paper's) for its amplitude.</p>"
             "<table><tr><th>scenario</th><th>federate</th><th>quantity</th><th>measured</th>"
             "<th>exact: pendulum</th><th>exact: integration</th><th>linear</th></tr>"
         )
