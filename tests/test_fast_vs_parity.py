@@ -7,8 +7,9 @@ two modes model the same physics. With drag from the MET atmosphere (RUN_6B, 7C,
 not: JEOD, and so the parity mode, holds density and wind at the start of each RK4 step; the
 fast mode evaluates them continuously. The difference, ~7e-3 m on RUN_6B, is first order in
 the step (halving h halves it) and vanishes when the parity runs are extrapolated to h -> 0
-(Richardson): that is asserted, and the raw 1e-3 m comparison of those scenarios is kept as a
-strict expected failure (a finding, docs/verification.md), not loosened.
+(Richardson), and an independent linear-perturbation estimate of the hold predicts it to 1 %:
+both are asserted. The raw 1e-3 m comparison of those scenarios is kept as a strict expected
+failure (a finding, docs/verification.md), not loosened.
 """
 
 from __future__ import annotations
@@ -17,6 +18,8 @@ import json
 
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
+from scipy.interpolate import CubicSpline
 
 from dyncomp import _core
 from dyncomp.catalogue import load_scenario
@@ -120,3 +123,74 @@ def test_run6b_difference_is_the_step_hold():
     assert d[h] > BOUND_M  # the finding: the raw difference exceeds the issue's bound
     assert extrap <= BOUND_M / 10.0
     assert extrap <= 0.01 * d[h]
+
+
+def test_run6b_difference_predicted_by_the_hold_analytically():
+    """Independent estimate of parity - fast on RUN_6B: the mean perturbation a step hold makes
+    (RK4 stage weights 1/6, 2/3, 1/6 at tau = 0, h/2, h give a mean lag of h/2) is
+        da = -k [(rho_n - rho) |u| u + rho tau (|u| e + u (u.e) / |u|)],  rho_n - rho = -tau rho',
+    u = v - w x r, e = w x v (d/dtau of the held wind), k = Cd A / (2 m), tau = h/2;
+    propagated by the linearised two-body equation dr'' = G(r(t)) dr + da with
+    G = mu / r^3 (3 r^ r^T - I) along the fast trajectory (logged every 5 s). It predicts the
+    parity - fast position difference to 1e-4 m (~1 %), the density part alone to 1e-3 m."""
+    sc = load_scenario("RUN_6B")
+    cfg = sc.to_engine_config("reference")
+    cfg["log_interval_s"] = 5.0
+    out = _core.run_scenario(json.dumps(cfg))["columns"]
+    c = {k: np.asarray(v, dtype=float) for k, v in out.items()}
+    t = c["t_s"]
+    r = np.column_stack([c[f"r_j2000_{a}_m"] for a in "xyz"])
+    v = np.column_stack([c[f"v_j2000_{a}_mps"] for a in "xyz"])
+    rho = c["rho_kgpm3"]
+    mu = cfg["gravity"]["mu_earth_m3ps2"]
+    drag = cfg["drag"]
+    assert drag["enabled"] and drag["constant_density_kgpm3"] is None
+    assert cfg["gravity"]["field"] is None  # point-mass Earth: G below is the whole gradient
+    k = 0.5 * drag["cd"] * drag["area_m2"] / cfg["mass"]["mass_kg"]
+    w = np.array([0.0, 0.0, drag["wind_omega_radps"]])
+    tau = sc.to_engine_config("reference-parity")["integrator"]["step_s"] / 2.0
+    rho_dot = CubicSpline(t, np.log(rho)).derivative()(t) * rho
+    u = v - np.cross(w, r)
+    un = np.linalg.norm(u, axis=1)[:, None]
+    e = np.cross(w, v)
+    da_rho = -k * (-tau * rho_dot)[:, None] * un * u
+    da_wind = -k * rho[:, None] * tau * (un * e + u * np.sum(u * e, axis=1)[:, None] / un)
+    r_spline = CubicSpline(t, r)
+
+    def propagate(da: np.ndarray) -> np.ndarray:
+        da_spline = CubicSpline(t, da)
+
+        def rhs(tt, y):
+            x = r_spline(tt)
+            xn = np.linalg.norm(x)
+            G = mu / xn**3 * (3.0 * np.outer(x, x) / xn**2 - np.eye(3))
+            return np.concatenate([y[3:], G @ y[:3] + da_spline(tt)])
+
+        sol = solve_ivp(
+            rhs,
+            (0.0, t[-1]),
+            np.zeros(6),
+            method="DOP853",
+            rtol=1e-10,
+            atol=1e-14,
+            t_eval=t[::12],
+            max_step=30.0,
+        )
+        assert sol.success, sol.message
+        return sol.y[:3].T
+
+    fast, parity = logs("RUN_6B")
+    assert np.allclose(fast.t, t[::12])
+    actual = parity.vec("r_j2000", "m") - fast.vec("r_j2000", "m")
+    est = propagate(da_rho + da_wind)
+    est_rho = propagate(da_rho)
+    n_act = np.linalg.norm(actual, axis=1).max()
+    res = np.linalg.norm(actual - est, axis=1).max()
+    res_rho = np.linalg.norm(actual - est_rho, axis=1).max()
+    print(
+        f"RUN_6B parity - fast: actual max {n_act:.4e} m; predicted by the hold "
+        f"{np.linalg.norm(est, axis=1).max():.4e} m (residual {res:.3e} m); density hold alone "
+        f"{np.linalg.norm(est_rho, axis=1).max():.4e} m (residual {res_rho:.3e} m)"
+    )
+    assert res <= 1e-4 and res <= 0.02 * n_act
+    assert res_rho <= 1e-3
