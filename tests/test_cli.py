@@ -83,3 +83,55 @@ def test_suite_runs_tc1_tc2_and_writes_reports(tmp_path, capsys):
     assert code == 0
     for name in ("report.html", "summary.json", "junit.xml"):
         assert (tmp_path / name).stat().st_size > 0
+
+
+def test_suite_names_the_missing_data_file_and_runs_the_rest(tmp_path, monkeypatch, capsys):
+    """Without the gravity field a scenario is not run, the reason names the file and where to
+    put it, the other scenarios still run and pass, and the suite says it is incomplete."""
+    empty = tmp_path / "no-fields"
+    empty.mkdir()
+    monkeypatch.setenv("DYNCOMP_DATA", str(empty))
+    code = main(["suite", "--out", str(tmp_path / "out"), "--scenarios", "RUN_2", "RUN_3A"])
+    out = capsys.readouterr().out
+    print(out[-800:])
+    assert code == 1
+    assert "NOT RUN: RUN_3A" in out and "GGM05C" in out and "DYNCOMP_DATA" in out
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert [r["scenario"] for r in summary["not_run"]] == ["RUN_3A"]
+    assert all(o["status"] == "PASS" for o in summary["overview"])
+
+
+def test_suite_against_jeod_rows(tmp_path, shared, capsys):
+    """With --jeod-dir the reference federates are compared with JEOD's rows too; criteria JEOD
+    did not log (planet-fixed position of RUN_3B) are INCOMPLETE, never passed, and only a FAIL
+    fails the suite."""
+    code = main(
+        [
+            "suite",
+            "--out",
+            str(tmp_path),
+            "--scenarios",
+            "RUN_3B",
+            "RUN_9A",
+            "--jeod-dir",
+            str(shared / "reference" / "jeod"),
+        ]
+    )
+    out = capsys.readouterr().out
+    print(out[-1500:])
+    assert code == 0
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    jeod = [c for rs in summary["scenarios"].values() for c in rs if c["b"].startswith("jeod")]
+    assert len(jeod) == 4
+    for c in jeod:
+        for x in c["criteria"]:
+            if x["kind"] != "pass":
+                continue
+            value = "-" if x["value"] is None else f"{x['value']:.3e}"
+            print(f"{c['scenario']} {c['a']} vs JEOD: {x['id']} = {value} ({x['status']})")
+            if x["quantity"] == "pos_ecef":
+                assert x["status"] == "NOT_COMPARABLE" and "r_ecef" in x["reason"]
+            else:
+                assert x["status"] == "PASS"
+    inc = [c for c in jeod if c["status"] == "INCOMPLETE"]
+    assert {c["scenario"] for c in inc} == {"RUN_3B"}

@@ -24,7 +24,7 @@ from typing import TextIO
 
 from dyncomp import DyncompInputError
 from dyncomp.catalogue import list_scenarios, load_scenario
-from dyncomp.federates import FEDERATES, ModelNotAvailableError, check_models
+from dyncomp.federates import FEDERATES, check_models
 from dyncomp.logio import FederateLog, write_log
 
 
@@ -35,11 +35,22 @@ class SuiteOutcome:
     timings: dict[str, float] = field(default_factory=dict)
     checks: list = field(default_factory=list)
 
+    #: indices into ``results`` of comparisons against imported peer logs (e.g. JEOD's rows)
+    peer_results: set[int] = field(default_factory=set)
+
+    def result_ok(self, k: int) -> bool:
+        """A comparison of dyncomp's own federates must pass completely. Against an imported
+        peer log a criterion whose column the peer never logged is "not comparable": the
+        comparison stays INCOMPLETE in every report, but only a FAIL fails the suite."""
+        r = self.results[k]
+        return r.passed or (k in self.peer_results and r.status == "INCOMPLETE")
+
     @property
     def passed(self) -> bool:
         return (
-            all(r.passed for r in self.results)
-            and bool(self.results)
+            bool(self.results)
+            and not self.skipped
+            and all(self.result_ok(k) for k in range(len(self.results)))
             and all(c.passed for c in self.checks)
         )
 
@@ -110,7 +121,9 @@ def run_suite(
         scenario = load_scenario(sid)
         try:
             check_models(scenario)
-        except ModelNotAvailableError as exc:
+            # Resolving the engine configuration locates the data files (gravity field).
+            scenario.to_engine_config("reference")
+        except DyncompInputError as exc:
             outcome.skipped.append((sid, str(exc)))
             continue
         feds = ["reference", "reference-parity"]
@@ -139,16 +152,24 @@ def run_suite(
                 logs["jeod"] = import_jeod_csv(jeod_file, scenario.id)
                 pairs += [("reference", "jeod"), ("reference-parity", "jeod")]
         for a, b in pairs:
+            if b == "jeod":
+                outcome.peer_results.add(len(outcome.results))
             outcome.results.append(compare_logs(logs[a], logs[b]))
     ran = [sc.id for sc, _ in plan]
     for fed in CHECK_FEDERATES:
         t0 = time.perf_counter()
         outcome.checks += run_checks(ran, fed, check_logs)
         outcome.timings[f"analytic_checks.{fed}"] = time.perf_counter() - t0
-    write_json(outcome.results, out_dir / "summary.json", checks=outcome.checks)
+    write_json(
+        outcome.results, out_dir / "summary.json", checks=outcome.checks, not_run=outcome.skipped
+    )
     write_junit(outcome.results, out_dir / "junit.xml", checks=outcome.checks)
     write_html(
-        outcome.results, out_dir / "report.html", title="dyncomp suite", checks=outcome.checks
+        outcome.results,
+        out_dir / "report.html",
+        title="dyncomp suite",
+        checks=outcome.checks,
+        not_run=outcome.skipped,
     )
     return outcome
 
@@ -164,10 +185,17 @@ def suite_main(out_dir: str, scenarios: list[str] | None, jeod_dir: str | None) 
     print(render_terminal(outcome.results))
     print(format_checks(outcome.checks))
     for sid, why in outcome.skipped:
-        print(f"not run: {sid}: {why}")
+        print(f"NOT RUN: {sid}: {why}")
     print(f"report: {Path(out_dir) / 'report.html'}")
     n_pass = sum(r.passed for r in outcome.results)
-    print(f"{n_pass} comparisons passed, {len(outcome.results) - n_pass} failed")
+    n_peer_inc = sum(1 for k in outcome.peer_results if outcome.results[k].status == "INCOMPLETE")
+    n_fail = len(outcome.results) - n_pass - n_peer_inc
+    print(
+        f"{n_pass} comparisons passed, {n_fail} failed, {n_peer_inc} incomplete against peer "
+        "logs (criteria whose columns the peer did not log)"
+    )
+    if outcome.skipped:
+        print(f"{len(outcome.skipped)} scenarios not run (see NOT RUN above)")
     if outcome.checks:
         c_fail = sum(not c.passed for c in outcome.checks)
         c_pass = sum(c.status == "PASS" for c in outcome.checks)

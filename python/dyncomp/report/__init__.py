@@ -133,7 +133,11 @@ def format_checks(checks: Sequence) -> str:
 # ------------------------------------------------------------------------------ JSON
 
 
-def results_to_dict(results: Sequence[ComparisonResult], checks: Sequence | None = None) -> dict:
+def results_to_dict(
+    results: Sequence[ComparisonResult],
+    checks: Sequence | None = None,
+    not_run: Sequence[tuple[str, str]] | None = None,
+) -> dict:
     """The JSON document; with ``checks`` (analytic checks) also an ``analytic_checks`` list,
     and ``passed`` then requires every pass check to pass too."""
     by = _grouped(results)
@@ -149,15 +153,21 @@ def results_to_dict(results: Sequence[ComparisonResult], checks: Sequence | None
         doc["analytic_checks"] = [c.to_dict() for c in checks]
         doc["analytic_checks_passed"] = all(c.passed for c in checks)
         doc["passed"] = doc["passed"] and doc["analytic_checks_passed"]
+    if not_run:
+        doc["not_run"] = [{"scenario": sid, "reason": why} for sid, why in not_run]
     return doc
 
 
 def write_json(
-    results: Sequence[ComparisonResult], path: str | Path, checks: Sequence | None = None
+    results: Sequence[ComparisonResult],
+    path: str | Path,
+    checks: Sequence | None = None,
+    not_run: Sequence[tuple[str, str]] | None = None,
 ) -> None:
-    """All results (with difference series) and the analytic checks as one JSON document;
-    atomic."""
-    atomic_write_text(path, json.dumps(results_to_dict(results, checks), indent=1, allow_nan=False))
+    """All results (with difference series), the analytic checks and the scenarios that were
+    not run (with the reason) as one JSON document; atomic."""
+    doc = results_to_dict(results, checks, not_run)
+    atomic_write_text(path, json.dumps(doc, indent=1, allow_nan=False))
 
 
 # ------------------------------------------------------------------------------ JUnit
@@ -411,6 +421,7 @@ def write_html(
     path: str | Path,
     title: str = "dyncomp report",
     checks: Sequence | None = None,
+    not_run: Sequence[tuple[str, str]] | None = None,
 ) -> None:
     """Overview table, the analytic checks (when given: table, TC10 libration table and
     plots), then per scenario and comparison a summary table and, per criterion with a time
@@ -429,6 +440,12 @@ def write_html(
             f"<td>{e(r.summary_line())}</td></tr>"
         )
     parts.append("</table>")
+    if not_run:
+        parts.append("<h2>Not run</h2><table><tr><th>scenario</th><th>reason</th></tr>")
+        parts += [
+            f"<tr class='FAIL'><td>{e(sid)}</td><td>{e(why)}</td></tr>" for sid, why in not_run
+        ]
+        parts.append("</table>")
     if checks is not None:
         parts += _checks_html(checks)
     for sc, rs in _grouped(results).items():
