@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 import tempfile
@@ -117,10 +118,16 @@ def jeod_table(shared: Path, logs: dict) -> list[str]:
                     r = {x.id: x for x in compare_logs(logs[(sc, mode)], jl, "TC6").results}.get(q)
                 if r is None and q == "f_aero":
                     r = aero_force_result(logs[(sc, mode)], jl)
-                tol = f"{r.tolerance:g} {r.unit}" if r.tolerance is not None else "(reported)"
+                tol, margin = r.tolerance, r.margin
+                tol_s = f"{tol:g} {r.unit}" if tol is not None else "(reported)"
+                if q == "density" and tol is None and r.value is not None:
+                    tol, margin = 1e-13, 1e-13 / r.value if r.value else math.inf
+                    tol_s = "1e-13 kg/m^3 (TC5's)"
                 val = f"{fmt(r.value)} {r.unit}" if r.value is not None else r.reason
+                if q == "f_aero":
+                    val += f" ({r.rel:.1e} relative)"
                 lines.append(
-                    f"| {sc} | {q} | {MODE_SHORT[mode]} | {val} | {tol} | {margin_str(r.margin)} |"
+                    f"| {sc} | {q} | {MODE_SHORT[mode]} | {val} | {tol_s} | {margin_str(margin)} |"
                 )
     return lines
 
@@ -129,6 +136,7 @@ class _Res:  # minimal stand-in with the attributes the table uses
     def __init__(self, value, unit, tolerance=None, reason=""):
         self.value, self.unit, self.tolerance, self.reason = value, unit, tolerance, reason
         self.margin = None
+        self.rel = math.nan
 
 
 def aero_force_result(log, jl) -> _Res:
@@ -138,8 +146,10 @@ def aero_force_result(log, jl) -> _Res:
     fa = np.column_stack([log.columns[f"f_aero_struct_{a}_N"][idx] for a in "xyz"])
     fb = np.column_stack([jl.columns[f"f_aero_struct_{a}_N"] for a in "xyz"])
     ok = t > 0
-    d = np.linalg.norm(fa - fb, axis=1)[ok].max()
-    return _Res(d, "N")
+    d = np.linalg.norm(fa - fb, axis=1)[ok]
+    res = _Res(float(d.max()), "N")
+    res.rel = float((d / np.linalg.norm(fb[ok], axis=1)).max())
+    return res
 
 
 def gravity_evidence(shared: Path) -> list[str]:
@@ -344,7 +354,7 @@ def main(argv: list[str] | None = None) -> int:
     print("\n### 2. Which gravity field JEOD's logs were made with (RUN_3B)\n")
     print("\n".join(gravity_evidence(shared)))
     print("\n### 3. MET drag: parity mode at other RK4 steps against fast mode\n")
-    print("| scenario | run | max |run − fast| J2000 position [m] | ratio / note |")
+    print("| scenario | run | max ‖run − fast‖, J2000 position [m] | ratio / note |")
     print("|---|---|---|---|")
     print("\n".join(step_study("RUN_6B")))
     if not args.skip_catalogue:
