@@ -97,7 +97,7 @@ def _parity_at_step(step_s: float) -> dict[str, np.ndarray]:
 
 def test_run6b_difference_is_the_step_hold():
     """RUN_6B: |parity(h) - fast| is proportional to h (first order: the zero-order hold of
-    density and wind; RK4's own error is O(h^4) and ~1e-9 m here) and the Richardson
+    density and wind; RK4's own error is O(h^4), a few 1e-6 m here) and the Richardson
     extrapolation 2 r(h/2) - r(h) meets the fast mode within 1e-4 m."""
     fast, parity = logs("RUN_6B")
     h = load_scenario("RUN_6B").to_engine_config("reference-parity")["integrator"]["step_s"]
