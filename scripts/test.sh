@@ -8,8 +8,15 @@ export DYNCOMP_SHARED="${DYNCOMP_SHARED:-$(cd .. && pwd)/shared}"
 export DYNCOMP_DATA="${DYNCOMP_DATA:-$DYNCOMP_SHARED/data/gravity}"
 
 echo "== cargo test (physics crates)"
-cargo test --workspace --exclude dyncomp_py --release -- --nocapture 2>&1 | tee /dev/stderr | \
-  grep -E "^test result:" | awk '{p+=$4; f+=$6} END {print "cargo: " p " passed, " f " failed"}'
+cargo_log=$(mktemp)
+trap 'rm -f "$cargo_log"' EXIT
+if ! cargo test --workspace --exclude dyncomp_py --release -- --nocapture >"$cargo_log" 2>&1; then
+  cat "$cargo_log"
+  echo "cargo test failed (output above)" >&2
+  exit 1
+fi
+cat "$cargo_log"
+awk '/^test result:/ {p += $4; f += $6} END {print "cargo: " p " passed, " f " failed"}' "$cargo_log"
 
 echo "== pytest"
 set +e
