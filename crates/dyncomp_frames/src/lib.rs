@@ -12,6 +12,7 @@ use thiserror::Error;
 
 pub mod attitude;
 pub mod geodetic;
+pub mod nutation_fit;
 pub mod nutation_table;
 pub mod rnp;
 
@@ -20,12 +21,13 @@ pub use attitude::{
     EulerSequence, Quat,
 };
 pub use geodetic::{check_ellipsoid, ecef_from_geodetic, geodetic_from_ecef};
+pub use nutation_fit::NutationFit;
 pub use nutation_table::{NutationTerm, NUTATION_IAU1980};
 pub use rnp::{
-    earth_orientation, eqeq_classical, fundamental_args_iau80, gast_jeod, gmst_iau82, gmst_jeod,
-    gmst_seconds_jeod, jeod_ut1_tjt, mean_obliquity_iau80, nutation_iau80, nutation_matrix,
-    polar_motion, precession_angles_iau76, precession_iau76, wrap_two_pi, EarthOrientation,
-    ParityEarthOrientation,
+    earth_orientation, earth_orientation_with_nutation, eqeq_classical, fundamental_args_iau80,
+    gast_jeod, gmst_iau82, gmst_jeod, gmst_seconds_jeod, jeod_ut1_tjt, mean_obliquity_iau80,
+    nutation_iau80, nutation_matrix, polar_motion, precession_angles_iau76, precession_iau76,
+    wrap_two_pi, EarthOrientation, ParityEarthOrientation,
 };
 
 /// Errors of the frames crate.

@@ -173,9 +173,13 @@ struct SlowPart {
 }
 
 fn slow_part(jd_tt: JulianDate) -> SlowPart {
+    let (dpsi, deps) = nutation_iau80(jd_tt);
+    slow_part_with_nutation(jd_tt, dpsi, deps)
+}
+
+fn slow_part_with_nutation(jd_tt: JulianDate, dpsi: f64, deps: f64) -> SlowPart {
     let p = precession_iau76(jd_tt);
     let eps_bar = mean_obliquity_iau80(jd_tt);
-    let (dpsi, deps) = nutation_iau80(jd_tt);
     SlowPart {
         p,
         n: nutation_matrix(eps_bar, dpsi, deps),
@@ -221,6 +225,20 @@ pub fn earth_orientation(
     polar: Option<[f64; 2]>,
 ) -> EarthOrientation {
     let slow = slow_part(jd_tt);
+    let gmst = gmst_iau82(jd_ut1);
+    assemble(&slow, gmst, wrap_two_pi(gmst + slow.eqeq), polar)
+}
+
+/// [`earth_orientation`] with the nutation angles (dpsi, deps) [rad] supplied by the caller,
+/// e.g. from [`crate::NutationFit`]; with `nutation_iau80(jd_tt)` the two are bit-identical.
+pub fn earth_orientation_with_nutation(
+    jd_tt: JulianDate,
+    jd_ut1: JulianDate,
+    polar: Option<[f64; 2]>,
+    dpsi: f64,
+    deps: f64,
+) -> EarthOrientation {
+    let slow = slow_part_with_nutation(jd_tt, dpsi, deps);
     let gmst = gmst_iau82(jd_ut1);
     assemble(&slow, gmst, wrap_two_pi(gmst + slow.eqeq), polar)
 }

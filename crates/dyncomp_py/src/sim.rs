@@ -1,4 +1,5 @@
-//! Bindings of the sim area: `run_scenario(config_json) -> dict` and `available_models()`.
+//! Bindings of the sim area: `run_scenario(config_json, profile=False) -> dict` and
+//! `available_models()`.
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -23,13 +24,21 @@ fn parse_config(config_json: &str) -> Result<ScenarioConfig, String> {
 }
 
 /// Run a resolved scenario (JSON of `dyncomp_sim::config::ScenarioConfig`) and return
-/// {"columns", "constants_start", "constants_end", "models", "stats"}.
+/// {"columns", "constants_start", "constants_end", "models", "stats"}. With `profile=True`,
+/// "stats" also holds per-model wall times `time_<model>_s` and call counts `calls_<model>`
+/// (models: gravity, ephemeris, atmosphere, earth_orientation; `time_rest_s` is the rest,
+/// `time_total_s` the whole run, `time_log_s` the part spent forming log rows).
 #[pyfunction]
-fn run_scenario<'py>(py: Python<'py>, config_json: &str) -> PyResult<Bound<'py, PyDict>> {
+#[pyo3(signature = (config_json, profile = false))]
+fn run_scenario<'py>(
+    py: Python<'py>,
+    config_json: &str,
+    profile: bool,
+) -> PyResult<Bound<'py, PyDict>> {
     let cfg = parse_config(config_json).map_err(crate::to_py_err)?;
     let t0 = std::time::Instant::now();
     let out = py
-        .allow_threads(|| dyncomp_sim::run(&cfg))
+        .allow_threads(|| dyncomp_sim::run_profiled(&cfg, profile))
         .map_err(crate::to_py_err)?;
     let wall = t0.elapsed().as_secs_f64();
     let d = PyDict::new(py);
@@ -58,6 +67,27 @@ fn run_scenario<'py>(py: Python<'py>, config_json: &str) -> PyResult<Bound<'py, 
     s.set_item("derivative_evaluations", out.stats.derivative_evaluations)?;
     s.set_item("rejected_steps", out.stats.rejected_steps)?;
     s.set_item("wall_time_s", wall)?;
+    if let Some(p) = &out.stats.profile {
+        for (k, v) in [
+            ("time_total_s", p.total_s),
+            ("time_gravity_s", p.gravity_s),
+            ("time_ephemeris_s", p.ephemeris_s),
+            ("time_atmosphere_s", p.atmosphere_s),
+            ("time_earth_orientation_s", p.earth_orientation_s),
+            ("time_rest_s", p.rest_s),
+            ("time_log_s", p.log_s),
+        ] {
+            s.set_item(k, v)?;
+        }
+        for (k, v) in [
+            ("calls_gravity", p.gravity_calls),
+            ("calls_ephemeris", p.ephemeris_calls),
+            ("calls_atmosphere", p.atmosphere_calls),
+            ("calls_earth_orientation", p.earth_orientation_calls),
+        ] {
+            s.set_item(k, v)?;
+        }
+    }
     d.set_item("stats", s)?;
     Ok(d)
 }

@@ -8,14 +8,16 @@
 use dyncomp_atmos::{met_atmosphere_with, MetInputs, MetOptions, MetOutput};
 use dyncomp_ephem::De405;
 use dyncomp_frames::{
-    earth_orientation, geodetic_from_ecef, gmst_seconds_jeod, jeod_ut1_tjt, wrap_two_pi,
-    EarthOrientation, ParityEarthOrientation,
+    earth_orientation_with_nutation, geodetic_from_ecef, gmst_seconds_jeod, jeod_ut1_tjt,
+    wrap_two_pi, EarthOrientation, NutationFit, ParityEarthOrientation,
 };
 use dyncomp_gravity::{accel_third_body, accel_third_body_direct, SphericalHarmonics};
 use dyncomp_math::{
     add, mat_mul, mat_t_vec, mat_vec, norm, rot3, scale, sub, transpose, Mat3, Vec3, ZERO3,
 };
 use dyncomp_time::TimeModel;
+use std::cell::Cell;
+use std::time::Instant;
 
 use crate::kernels::{
     euler_wdot, gravity_gradient_torque, point_mass_accel, point_mass_gradient, quat_normalize,
@@ -26,6 +28,57 @@ use crate::kernels::{
 pub const N: usize = 13;
 /// The integrated state.
 pub type State = [f64; N];
+
+/// Parts of the work that the optional profile times separately.
+#[derive(Debug, Clone, Copy)]
+pub enum Slot {
+    /// Earth field (point mass or spherical harmonics), third-body formulas, gradient.
+    Gravity = 0,
+    /// DE405 Sun and Moon positions.
+    Ephemeris = 1,
+    /// MET V2.0 (with its geodetic conversion).
+    Atmosphere = 2,
+    /// Precession, nutation, sidereal time (J2000 -> Earth-fixed).
+    EarthOrientation = 3,
+}
+
+/// Accumulated wall time and call count per [`Slot`]; does nothing unless `enabled` (the hot
+/// path then pays one predictable branch per model call and never reads the clock).
+#[derive(Debug, Clone, Default)]
+pub struct Profiler {
+    pub enabled: bool,
+    pub seconds: Cell<[f64; 4]>,
+    pub calls: Cell<[u64; 4]>,
+}
+
+impl Profiler {
+    /// Clock reading when profiling, else nothing.
+    #[inline(always)]
+    pub fn start(&self) -> Option<Instant> {
+        if self.enabled {
+            Some(Instant::now())
+        } else {
+            None
+        }
+    }
+
+    /// Add the time since `t0` (from [`Profiler::start`]) to `slot`.
+    #[inline(always)]
+    pub fn stop(&self, t0: Option<Instant>, slot: Slot) {
+        if let Some(t0) = t0 {
+            self.add(slot, t0.elapsed().as_secs_f64());
+        }
+    }
+
+    #[cold]
+    fn add(&self, slot: Slot, dt_s: f64) {
+        let (mut s, mut c) = (self.seconds.get(), self.calls.get());
+        s[slot as usize] += dt_s;
+        c[slot as usize] += 1;
+        self.seconds.set(s);
+        self.calls.set(c);
+    }
+}
 
 /// r, v, q, w of a state.
 pub fn split(y: &State) -> (Vec3, Vec3, [f64; 4], Vec3) {
@@ -49,6 +102,9 @@ pub struct Held {
     pub rho_drag: f64,
     /// Atmosphere wind at the step start (J2000) [m/s]; `None`: evaluated at every stage.
     pub wind_j2000: Option<Vec3>,
+    /// MET (density [kg/m^3], temperature [K]) at the step start when the drag density
+    /// comes from it (reused by the log row instead of a second MET call).
+    pub met_rho_temp: Option<(f64, f64)>,
 }
 
 /// Derived quantities of one derivative evaluation.
@@ -65,6 +121,8 @@ pub struct Aux {
     pub f_ext_struct: Vec3,
     /// All non-gravitational external torques (wrenches; aero torque is zero), structural.
     pub tau_ext_struct: Vec3,
+    /// MET (density [kg/m^3], temperature [K]) of this evaluation when drag evaluated it.
+    pub met_rho_temp: Option<(f64, f64)>,
 }
 
 /// Where the drag law takes its density from.
@@ -102,8 +160,10 @@ pub enum EarthMode {
     /// JEOD parity: P, N, EqEq cached (refreshed by the loop every `rnp_update_interval_s`),
     /// GAST from JEOD's GMST at every call.
     Parity(ParityEarthOrientation),
-    /// Every quantity evaluated at the instant (IAU-76/80).
-    Exact,
+    /// Every quantity evaluated at the instant (IAU-76/80), the nutation angles from a
+    /// Chebyshev fit of the 106-term series over the run (error ~1e-18 rad, measured by
+    /// dyncomp_frames' test), precession, obliquity and GMST exact.
+    Exact(NutationFit),
 }
 
 /// Time scales and the Earth, Sun and Moon models of a run.
@@ -122,6 +182,8 @@ pub struct Env {
     /// Ellipsoid of the geodetic coordinates.
     pub r_eq_m: f64,
     pub flattening_inv: f64,
+    /// Optional per-model timings (off: no clock reads).
+    pub prof: Profiler,
 }
 
 /// Geocentric Sun and Moon positions [m], J2000.
@@ -134,10 +196,25 @@ pub struct SunMoonPos {
 impl Env {
     /// Earth orientation at simulation time `t_s` (parity cache or exact).
     pub fn orientation(&self, t_s: f64) -> EarthOrientation {
+        let t0 = self.prof.start();
+        let eo = self.orientation_untimed(t_s);
+        self.prof.stop(t0, Slot::EarthOrientation);
+        eo
+    }
+
+    fn orientation_untimed(&self, t_s: f64) -> EarthOrientation {
         match &self.earth {
             EarthMode::Parity(p) => p.at_sim_time(&self.time, t_s),
-            EarthMode::Exact => {
-                earth_orientation(self.time.jd_tt(t_s), self.time.jd_ut1(t_s), self.polar)
+            EarthMode::Exact(fit) => {
+                let jd_tt = self.time.jd_tt(t_s);
+                let (dpsi, deps) = fit.at(jd_tt);
+                earth_orientation_with_nutation(
+                    jd_tt,
+                    self.time.jd_ut1(t_s),
+                    self.polar,
+                    dpsi,
+                    deps,
+                )
             }
         }
     }
@@ -147,7 +224,8 @@ impl Env {
     /// seconds reduced modulo one day (measured: reproduces JEOD's RUN_3B trajectory to 1.5e-6 m,
     /// where the seconds-domain GAST of the logged 60-s update gives 1.8e-5 m).
     pub fn orientation_deriv(&self, t_s: f64) -> EarthOrientation {
-        let mut eo = self.orientation(t_s);
+        let t0 = self.prof.start();
+        let mut eo = self.orientation_untimed(t_s);
         if matches!(self.earth, EarthMode::Parity(_)) {
             let secs = gmst_seconds_jeod(jeod_ut1_tjt(&self.time, t_s));
             let gmst = (secs % 86400.0) / 240.0 * (std::f64::consts::PI / 180.0);
@@ -162,6 +240,7 @@ impl Env {
                 rnp
             };
         }
+        self.prof.stop(t0, Slot::EarthOrientation);
         eo
     }
 
@@ -179,10 +258,26 @@ impl Env {
     }
 
     fn met_with(&self, t_s: f64, r_j2000: Vec3, extrapolate: bool) -> Result<MetOutput, String> {
+        if self.met.is_none() {
+            return Err("atmosphere model is \"none\" but MET was requested".into());
+        }
+        let t_ecef = self.orientation(t_s).t_j2000_to_ecef;
+        self.met_in_frame(t_s, &t_ecef, r_j2000, extrapolate)
+    }
+
+    /// MET at the vehicle with the J2000 -> Earth-fixed matrix already formed for `t_s`.
+    pub fn met_in_frame(
+        &self,
+        t_s: f64,
+        t_j2000_to_ecef: &Mat3,
+        r_j2000: Vec3,
+        extrapolate: bool,
+    ) -> Result<MetOutput, String> {
         let Some(m) = &self.met else {
             return Err("atmosphere model is \"none\" but MET was requested".into());
         };
-        let r_ecef = mat_vec(&self.orientation(t_s).t_j2000_to_ecef, r_j2000);
+        let t0 = self.prof.start();
+        let r_ecef = mat_vec(t_j2000_to_ecef, r_j2000);
         let (lat, lon, alt) = geodetic_from_ecef(r_ecef, self.r_eq_m, self.flattening_inv);
         let inp = MetInputs {
             alt_geodetic_m: alt,
@@ -197,7 +292,9 @@ impl Env {
             extrapolate_above_top: extrapolate,
             ..MetOptions::default()
         };
-        met_atmosphere_with(&inp, opt).map_err(|e| format!("MET at t = {t_s} s: {e}"))
+        let out = met_atmosphere_with(&inp, opt).map_err(|e| format!("MET at t = {t_s} s: {e}"));
+        self.prof.stop(t0, Slot::Atmosphere);
+        out
     }
 
     /// Geocentric Sun and Moon from DE405 at TT (JEOD's ephemeris time argument).
@@ -205,10 +302,11 @@ impl Env {
         let Some(e) = &self.ephem else {
             return Ok(None);
         };
+        let t0 = self.prof.start();
         let jd = self.time.jd_tt(t_s);
-        let sm = e
-            .sun_moon_geocentric_j2000((jd.day, jd.frac))
-            .map_err(|e| e.to_string())?;
+        let sm = e.sun_moon_geocentric_j2000((jd.day, jd.frac));
+        self.prof.stop(t0, Slot::Ephemeris);
+        let sm = sm.map_err(|e| e.to_string())?;
         Ok(Some(SunMoonPos {
             r_sun: sm.r_sun_m,
             r_moon: sm.r_moon_m,
@@ -244,18 +342,27 @@ impl Model {
         let t_j2000_body = quat_to_matrix(quat_normalize(q));
         let t_body_struct = transpose(&self.t_struct_to_body);
 
-        let a_earth = match &self.env.field {
-            None => point_mass_accel(self.mu_earth, r),
-            Some(f) => {
-                // Field evaluated in the Earth-fixed frame of the current orientation.
-                let t_ecef = self.env.orientation_deriv(t_s).t_j2000_to_ecef;
-                mat_t_vec(&t_ecef, f.accel_ecef(mat_vec(&t_ecef, r)))
+        // J2000 -> Earth-fixed of this evaluation, formed once (field and, in the fast mode,
+        // the per-evaluation MET density use the same matrix).
+        let t_ecef = match (&self.env.field, self.drag.map(|d| d.density)) {
+            (Some(_), _) | (None, Some(DragDensity::MetEachEval)) => {
+                Some(self.env.orientation_deriv(t_s).t_j2000_to_ecef)
             }
+            _ => None,
         };
+        let prof = &self.env.prof;
+        let t0 = prof.start();
+        let a_earth = match (&self.env.field, &t_ecef) {
+            // Field evaluated in the Earth-fixed frame of the current orientation.
+            (Some(f), Some(t_ecef)) => mat_t_vec(t_ecef, f.accel_ecef(mat_vec(t_ecef, r))),
+            _ => point_mass_accel(self.mu_earth, r),
+        };
+        prof.stop(t0, Slot::Gravity);
         let mut a_3body = ZERO3;
         if self.env.mu_sun.is_some() || self.env.mu_moon.is_some() {
             match self.env.sun_moon(t_s) {
                 Ok(Some(sm)) => {
+                    let t0 = prof.start();
                     let tb = if self.third_body_direct {
                         accel_third_body_direct
                     } else {
@@ -267,6 +374,7 @@ impl Model {
                     if let Some(mu) = self.env.mu_moon {
                         a_3body = add(a_3body, tb(r, sm.r_moon, mu));
                     }
+                    prof.stop(t0, Slot::Gravity);
                 }
                 Ok(None) => {}
                 Err(e) => {
@@ -278,6 +386,7 @@ impl Model {
 
         // Drag in J2000 with the co-rotating wind w = omega (-y, x, 0) (SCENARIOS.md sec. 7).
         let mut f_aero_j2000 = ZERO3;
+        let mut met_rho_temp = None;
         if let Some(d) = self.drag {
             let wind = held.wind_j2000.unwrap_or([
                 -d.wind_omega_radps * r[1],
@@ -286,9 +395,12 @@ impl Model {
             ]);
             let v_rel = sub(v, wind);
             let vm = norm(v_rel);
-            let rho = if d.density == DragDensity::MetEachEval {
-                match self.env.met_at(t_s, r) {
-                    Ok(m) => m.density_kgpm3,
+            let rho = if let (DragDensity::MetEachEval, Some(t_ecef)) = (d.density, &t_ecef) {
+                match self.env.met_in_frame(t_s, t_ecef, r, false) {
+                    Ok(m) => {
+                        met_rho_temp = Some((m.density_kgpm3, m.temperature_k));
+                        m.density_kgpm3
+                    }
                     Err(e) => {
                         self.failure.get_or_insert(e);
                         f64::NAN
@@ -310,7 +422,9 @@ impl Model {
         let tau_wrench_body = mat_vec(&self.t_struct_to_body, held.tau_wrench_struct);
         let mut tau_gg_body = ZERO3;
         if self.gg_torque {
+            let t0 = self.env.prof.start();
             let g_j2000 = point_mass_gradient(self.mu_earth, r);
+            self.env.prof.stop(t0, Slot::Gravity);
             let g_body = mat_mul(&mat_mul(&t_j2000_body, &g_j2000), &transpose(&t_j2000_body));
             tau_gg_body = gravity_gradient_torque(&g_body, &self.inertia);
         }
@@ -337,6 +451,7 @@ impl Model {
             f_aero_struct,
             f_ext_struct: add(f_aero_struct, held.f_wrench_struct),
             tau_ext_struct: held.tau_wrench_struct,
+            met_rho_temp,
         };
         (dy, aux)
     }

@@ -7,12 +7,14 @@ use crate::kernels::{
     euler_to_matrix, matrix_to_euler, matrix_to_quat, osculating_elements, quat_normalize,
     quat_to_matrix, t_j2000_to_lvlh, w_inertial_from_lvlh_rate, EulerSeq,
 };
-use crate::model::{split, Drag, DragDensity, EarthMode, Env, Held, MetSettings, Model, State};
-use crate::{RunOutput, RunStats, SimError};
+use crate::model::{
+    split, Drag, DragDensity, EarthMode, Env, Held, MetSettings, Model, Profiler, State,
+};
+use crate::{ModelProfile, RunOutput, RunStats, SimError};
 use dyncomp_atmos::MET_TOP_ALTITUDE_M;
 use dyncomp_dynamics::{dop853_integrate, rk4_step, Dop853Settings};
 use dyncomp_ephem::De405;
-use dyncomp_frames::{check_ellipsoid, geodetic_from_ecef, ParityEarthOrientation};
+use dyncomp_frames::{check_ellipsoid, geodetic_from_ecef, NutationFit, ParityEarthOrientation};
 use dyncomp_gravity::{GravityField, SphericalHarmonics};
 use dyncomp_time::TimeModel;
 
@@ -28,23 +30,27 @@ impl Log {
     fn start_row(&mut self) {
         self.k = 0;
     }
-    fn put(&mut self, name: &str, x: f64) {
+    /// Append `x` to the next column; the name is formed only for the first row.
+    fn put_fmt(&mut self, name: impl FnOnce() -> String, x: f64) {
         if self.row == 0 {
-            self.cols.push((name.to_string(), Vec::new()));
+            self.cols.push((name(), Vec::new()));
         }
-        debug_assert_eq!(self.cols[self.k].0, name);
         self.cols[self.k].1.push(x);
         self.k += 1;
     }
+    fn put(&mut self, name: &str, x: f64) {
+        debug_assert!(self.row == 0 || self.cols[self.k].0 == name);
+        self.put_fmt(|| name.to_string(), x);
+    }
     fn put3(&mut self, prefix: &str, suffix: &str, v: Vec3) {
         for (i, c) in ["x", "y", "z"].iter().enumerate() {
-            self.put(&format!("{prefix}_{c}{suffix}"), v[i]);
+            self.put_fmt(|| format!("{prefix}_{c}{suffix}"), v[i]);
         }
     }
     fn put_mat(&mut self, prefix: &str, m: &Mat3) {
         for i in 0..3 {
             for j in 0..3 {
-                self.put(&format!("{prefix}_{i}{j}"), m[i][j]);
+                self.put_fmt(|| format!("{prefix}_{i}{j}"), m[i][j]);
             }
         }
     }
@@ -85,6 +91,8 @@ struct Setup {
     /// First log time and highest geodetic altitude at which a logged-only MET density was
     /// extrapolated above the model's top.
     met_extrapolated: Option<(f64, f64)>,
+    /// Time spent in log rows [s] (profiled runs only).
+    log_s: f64,
 }
 
 /// Initial J2000->body matrix and inertial body rate of the contract (SCENARIOS.md 10.3, 10.4).
@@ -218,6 +226,7 @@ fn setup(cfg: &ScenarioConfig) -> Result<Setup, SimError> {
         r_eq_m: cfg.earth.r_eq_m,
         flattening_inv: cfg.earth.flattening_inv,
         met_extrapolated: None,
+        log_s: 0.0,
     })
 }
 
@@ -236,7 +245,10 @@ fn build_env(cfg: &ScenarioConfig) -> Result<Env, SimError> {
     let earth = if cfg.integrator.method == "rk4_parity" {
         EarthMode::Parity(ParityEarthOrientation::new(time.jd_tt(0.0), polar))
     } else {
-        EarthMode::Exact
+        // The fit covers the run plus a margin (stage times never leave it; outside it the
+        // exact series is used).
+        let span_days = cfg.duration_s.max(0.0) / 86400.0 + 0.01;
+        EarthMode::Exact(NutationFit::new(time.jd_tt(0.0), span_days))
     };
     check_ellipsoid(cfg.earth.r_eq_m, cfg.earth.flattening_inv)
         .map_err(|e| invalid(cfg, "earth.flattening_inv", e.to_string()))?;
@@ -295,6 +307,7 @@ fn build_env(cfg: &ScenarioConfig) -> Result<Env, SimError> {
         }),
         r_eq_m: cfg.earth.r_eq_m,
         flattening_inv: cfg.earth.flattening_inv,
+        prof: Profiler::default(),
     };
     if env.ephem.is_some() {
         for t in [0.0, cfg.duration_s] {
@@ -312,6 +325,7 @@ fn held_at(cfg: &ScenarioConfig, s: &Setup, t: f64, y: &State) -> Result<Held, S
         tau_wrench_struct: ZERO3,
         rho_drag: 0.0,
         wind_j2000: None,
+        met_rho_temp: None,
     };
     for w in &s.wrenches {
         if w.t_on_s <= t && t < w.t_off_s {
@@ -324,16 +338,17 @@ fn held_at(cfg: &ScenarioConfig, s: &Setup, t: f64, y: &State) -> Result<Held, S
     match s.model.drag.map(|d| d.density) {
         Some(DragDensity::Constant(rho)) => h.rho_drag = rho,
         Some(DragDensity::MetHeld) => {
-            h.rho_drag = s
-                .model
-                .env
-                .met_at(t, [y[0], y[1], y[2]])
-                .map_err(|e| SimError::Integration {
-                    scenario: cfg.id.clone(),
-                    t_s: t,
-                    reason: e,
-                })?
-                .density_kgpm3;
+            let m =
+                s.model
+                    .env
+                    .met_at(t, [y[0], y[1], y[2]])
+                    .map_err(|e| SimError::Integration {
+                        scenario: cfg.id.clone(),
+                        t_s: t,
+                        reason: e,
+                    })?;
+            h.rho_drag = m.density_kgpm3;
+            h.met_rho_temp = Some((m.density_kgpm3, m.temperature_k));
         }
         _ => {}
     }
@@ -346,6 +361,21 @@ fn held_at(cfg: &ScenarioConfig, s: &Setup, t: f64, y: &State) -> Result<Held, S
 
 /// One log row from the state at `t` (accelerations: the value the step starting at `t` uses).
 fn log_row(
+    cfg: &ScenarioConfig,
+    s: &mut Setup,
+    log: &mut Log,
+    t: f64,
+    y: &State,
+) -> Result<(), SimError> {
+    let t0 = s.model.env.prof.start();
+    let res = log_row_untimed(cfg, s, log, t, y);
+    if let Some(t0) = t0 {
+        s.log_s += t0.elapsed().as_secs_f64();
+    }
+    res
+}
+
+fn log_row_untimed(
     cfg: &ScenarioConfig,
     s: &mut Setup,
     log: &mut Log,
@@ -373,16 +403,16 @@ fn log_row(
         log.put(name, x);
     }
     for (c, x) in ["s", "x", "y", "z"].iter().zip(q) {
-        log.put(&format!("q_j2000_body_{c}"), x);
+        log.put_fmt(|| format!("q_j2000_body_{c}"), x);
     }
     log.put_mat("T_j2000_body", &t_j2000_body);
     let e_lvlh = matrix_to_euler(s.seq_lvlh, &t_lvlh_body);
     let e_j2000 = matrix_to_euler(s.seq_j2000, &t_j2000_body);
     for i in 0..3 {
-        log.put(&format!("euler_lvlh_{}_rad", i + 1), e_lvlh[i]);
+        log.put_fmt(|| format!("euler_lvlh_{}_rad", i + 1), e_lvlh[i]);
     }
     for i in 0..3 {
-        log.put(&format!("euler_j2000_{}_rad", i + 1), e_j2000[i]);
+        log.put_fmt(|| format!("euler_j2000_{}_rad", i + 1), e_j2000[i]);
     }
     log.put3("w_body", "_radps", w);
     log.put3("wdot_body", "_radps2", aux.wdot_body);
@@ -413,22 +443,29 @@ fn log_row(
         log.put3("r_moon_j2000", "_m", sm.r_moon);
     }
     if s.model.env.met.is_some() {
-        let m = if s.model.drag.is_some() {
-            s.model.env.met_at(t, r)
-        } else {
-            s.model.env.met_logged_only(t, r)
-        }
-        .map_err(|e| SimError::Integration {
-            scenario: cfg.id.clone(),
-            t_s: t,
-            reason: e,
-        })?;
+        // The drag's MET at this (t, r) when the step start or the evaluation formed it.
+        let (rho, temp) = match held.met_rho_temp.or(aux.met_rho_temp) {
+            Some(rt) => rt,
+            None => {
+                let m = if s.model.drag.is_some() {
+                    s.model.env.met_at(t, r)
+                } else {
+                    s.model.env.met_logged_only(t, r)
+                }
+                .map_err(|e| SimError::Integration {
+                    scenario: cfg.id.clone(),
+                    t_s: t,
+                    reason: e,
+                })?;
+                (m.density_kgpm3, m.temperature_k)
+            }
+        };
         if alt > MET_TOP_ALTITUDE_M {
             let (t0, top) = s.met_extrapolated.unwrap_or((t, alt));
             s.met_extrapolated = Some((t0, top.max(alt)));
         }
-        log.put("rho_kgpm3", m.density_kgpm3);
-        log.put("temp_K", m.temperature_k);
+        log.put("rho_kgpm3", rho);
+        log.put("temp_K", temp);
     }
     if let Some(f) = s.model.failure.take() {
         return Err(SimError::Integration {
@@ -624,7 +661,16 @@ fn run_dop853(
 
 /// Run one resolved scenario.
 pub fn run(cfg: &ScenarioConfig) -> Result<RunOutput, SimError> {
+    run_profiled(cfg, false)
+}
+
+/// Run one resolved scenario; with `profile`, `stats.profile` holds per-model wall times and
+/// call counts (the clock is read around every model call, ~25 ns each: a profiled run is a
+/// little slower than [`run`], whose results it reproduces bit for bit).
+pub fn run_profiled(cfg: &ScenarioConfig, profile: bool) -> Result<RunOutput, SimError> {
     let mut s = setup(cfg)?;
+    s.model.env.prof.enabled = profile;
+    let t_start = std::time::Instant::now();
     let mut log = Log::default();
     let mut stats = RunStats::default();
     match cfg.integrator.method.as_str() {
@@ -639,6 +685,23 @@ pub fn run(cfg: &ScenarioConfig) -> Result<RunOutput, SimError> {
         }
     }
     stats.derivative_evaluations = s.model.evaluations;
+    if profile {
+        let total_s = t_start.elapsed().as_secs_f64();
+        let (sec, calls) = (s.model.env.prof.seconds.get(), s.model.env.prof.calls.get());
+        stats.profile = Some(ModelProfile {
+            total_s,
+            gravity_s: sec[0],
+            ephemeris_s: sec[1],
+            atmosphere_s: sec[2],
+            earth_orientation_s: sec[3],
+            rest_s: total_s - sec.iter().sum::<f64>(),
+            log_s: s.log_s,
+            gravity_calls: calls[0],
+            ephemeris_calls: calls[1],
+            atmosphere_calls: calls[2],
+            earth_orientation_calls: calls[3],
+        });
+    }
     let constants = constants(cfg);
     let mut models = describe_models(cfg);
     if let Some((t0, top)) = s.met_extrapolated {

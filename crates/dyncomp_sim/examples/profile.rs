@@ -1,0 +1,55 @@
+//! Run resolved scenarios (contract JSON files, e.g. written by `benchmarks/run.py --dump`)
+//! and print best wall time, work counters and the per-model split of a profiled run.
+//!
+//!     cargo run --release -p dyncomp_sim --example profile -- cfg1.json [cfg2.json ...]
+
+use dyncomp_sim::{run, run_profiled, ScenarioConfig};
+
+fn main() {
+    let repeat: usize = std::env::var("REPEAT")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3);
+    for path in std::env::args().skip(1) {
+        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let cfg: ScenarioConfig =
+            serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let mut best = f64::INFINITY;
+        let mut stats = None;
+        for _ in 0..repeat {
+            let t0 = std::time::Instant::now();
+            let out = run(&cfg).unwrap_or_else(|e| panic!("{path}: {e}"));
+            best = best.min(t0.elapsed().as_secs_f64());
+            stats = Some(out.stats);
+        }
+        let st = stats.expect("REPEAT must be at least 1");
+        let prof = run_profiled(&cfg, true)
+            .unwrap_or_else(|e| panic!("{path}: {e}"))
+            .stats
+            .profile
+            .expect("profiled run returns a profile");
+        println!(
+            "{} {}: best {:.3} ms, steps {}, evals {}, {:.3} us/eval",
+            cfg.id,
+            cfg.integrator.method,
+            best * 1e3,
+            st.steps,
+            st.derivative_evaluations,
+            best * 1e6 / st.derivative_evaluations.max(1) as f64
+        );
+        println!(
+            "    profiled total {:.3} ms: gravity {:.3} ({}), ephemeris {:.3} ({}), atmosphere {:.3} ({}), earth orientation {:.3} ({}), rest {:.3}; log rows {:.3}",
+            prof.total_s * 1e3,
+            prof.gravity_s * 1e3,
+            prof.gravity_calls,
+            prof.ephemeris_s * 1e3,
+            prof.ephemeris_calls,
+            prof.atmosphere_s * 1e3,
+            prof.atmosphere_calls,
+            prof.earth_orientation_s * 1e3,
+            prof.earth_orientation_calls,
+            prof.rest_s * 1e3,
+            prof.log_s * 1e3,
+        );
+    }
+}
