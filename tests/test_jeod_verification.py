@@ -263,3 +263,30 @@ def test_point_mass_mu_of_jeods_logs(runs, jeod):
     print(f"RUN_8A vs JEOD: mu {mu!r}: {pos:.3e} m; mu 3.98600436e14: {d_gem:.3e} m")
     assert mu == 3.986004415e14
     assert pos <= 1e-6 and d_gem >= 1.0
+
+
+def test_rnp_update_interval_of_jeods_logs(runs, jeod):
+    """RUN_3B in parity mode with P, N and EqEq refreshed every 1 s, 60 s (JEOD's LOW_RATE_ENV,
+    the catalogue's setting) and 600 s: JEOD's rows single out 60 s."""
+    j = jeod["RUN_3B"]
+    sc = load_scenario("RUN_3B")
+    d = {}
+    for interval in (1.0, 60.0, 600.0):
+        if interval == 60.0:
+            log = runs[("RUN_3B", "reference-parity")]
+            assert sc.to_engine_config("reference-parity")["earth"]["rnp_update_interval_s"] == 60.0
+            r, t = log.vec("r_j2000", "m"), log.t
+        else:
+            cfg = sc.to_engine_config("reference-parity")
+            cfg["earth"]["rnp_update_interval_s"] = interval
+            out = _core.run_scenario(json.dumps(cfg))["columns"]
+            r = np.column_stack([np.asarray(out[f"r_j2000_{a}_m"]) for a in "xyz"])
+            t = np.asarray(out["t_s"])
+        idx = np.searchsorted(t, j.t)
+        d[interval] = float(np.max(np.linalg.norm(r[idx] - j.vec("r_j2000", "m"), axis=1)))
+    print(
+        "RUN_3B parity vs JEOD by RNP refresh interval: "
+        + ", ".join(f"{k:g} s: {v:.3e} m" for k, v in d.items())
+    )
+    assert d[60.0] <= 1e-5
+    assert d[60.0] * 3 <= d[1.0] and d[60.0] * 100 <= d[600.0]
