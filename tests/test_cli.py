@@ -55,25 +55,26 @@ def test_run_compare_detects_2mm_and_passes_identical(tmp_path, capsys):
     assert abs(pos["value"] - 2e-3) < 1e-6
 
 
-def test_model_missing_scenario_is_refused_with_its_name(capsys):
+def test_model_missing_scenario_is_refused_with_its_name(tmp_path, monkeypatch, capsys):
+    """A build without the drag model: `dyncomp run` of a drag scenario is refused (exit 2,
+    naming the model), `dyncomp list` marks it "models missing" and still lists a drag-free
+    scenario as runnable."""
     from dyncomp import _core
-    from dyncomp.catalogue import list_scenarios, load_scenario
 
-    available = set(_core.available_models())
-    for info in list_scenarios():
-        sc = load_scenario(info.id)
-        hard = [
-            m
-            for m in sc.required_models()
-            if m not in available and m not in sc.logged_only_models()
-        ]
-        if hard:
-            assert main(["run", info.id]) == 2
-            err = capsys.readouterr().err
-            print(f"{info.id}: {err.strip()[:160]}")
-            assert hard[0] in err
-            return
-    print("every scenario's models are built: nothing to refuse")
+    built = list(_core.available_models())
+    assert "drag" in built
+    monkeypatch.setattr(_core, "available_models", lambda: [m for m in built if m != "drag"])
+    capsys.readouterr()
+    assert main(["run", "RUN_6B", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    print(f"run RUN_6B without drag: {err.strip()[:200]}")
+    assert "RUN_6B" in err and "drag" in err
+    assert not list(tmp_path.iterdir())
+    assert main(["list"]) == 0
+    rows = {ln.split()[0]: ln for ln in capsys.readouterr().out.splitlines()[1:] if ln.strip()}
+    print(rows["RUN_6B"], rows["RUN_2"], sep="\n")
+    assert "models missing" in rows["RUN_6B"] and "models missing" in rows["RUN_6A"]
+    assert "runnable" in rows["RUN_2"] and "models missing" not in rows["RUN_2"]
 
 
 def test_suite_runs_tc1_tc2_and_writes_reports(tmp_path, capsys):
@@ -102,9 +103,11 @@ def test_suite_names_the_missing_data_file_and_runs_the_rest(tmp_path, monkeypat
 
 
 def test_suite_against_jeod_rows(tmp_path, shared, capsys):
-    """With --jeod-dir the reference federates are compared with JEOD's rows too; criteria JEOD
-    did not log (planet-fixed position of RUN_3B) are INCOMPLETE, never passed, and only a FAIL
-    fails the suite."""
+    """With --jeod-dir the reference federates are compared with JEOD's state rows (all rows)
+    and with JEOD's state + Earth-RNP rows (the common rows): there RUN_3B's planet-fixed
+    position, derived from JEOD's own T_j2000_to_ecef and r_j2000, passes the paper's 0.1 m.
+    In the state-only comparison it is NOT_COMPARABLE (no T_j2000_to_ecef), never passed, and
+    only a FAIL fails the suite."""
     code = main(
         [
             "suite",
@@ -122,16 +125,75 @@ def test_suite_against_jeod_rows(tmp_path, shared, capsys):
     assert code == 0
     summary = json.loads((tmp_path / "summary.json").read_text())
     jeod = [c for rs in summary["scenarios"].values() for c in rs if c["b"].startswith("jeod")]
-    assert len(jeod) == 4
+    merged = [c for c in jeod if c["b"].startswith("jeod state+RNP")]
+    state = [c for c in jeod if c not in merged]
+    assert len(state) == 4 and len(merged) == 4
+    assert all("+aero" not in c["b"] for c in merged)
     for c in jeod:
         for x in c["criteria"]:
             if x["kind"] != "pass":
                 continue
             value = "-" if x["value"] is None else f"{x['value']:.3e}"
-            print(f"{c['scenario']} {c['a']} vs JEOD: {x['id']} = {value} ({x['status']})")
-            if x["quantity"] == "pos_ecef":
+            print(f"{c['scenario']} {c['a']} vs {c['b'][:20]}: {x['id']} = {value} ({x['status']})")
+            if x["quantity"] == "pos_ecef" and c in state:
                 assert x["status"] == "NOT_COMPARABLE" and "r_ecef" in x["reason"]
             else:
                 assert x["status"] == "PASS"
+    ecef = [
+        x
+        for c in merged
+        if c["scenario"] == "RUN_3B"
+        for x in c["criteria"]
+        if x["quantity"] == "pos_ecef"
+    ]
+    assert len(ecef) == 2 and all(x["status"] == "PASS" and x["value"] < 0.1 for x in ecef)
     inc = [c for c in jeod if c["status"] == "INCOMPLETE"]
-    assert {c["scenario"] for c in inc} == {"RUN_3B"}
+    assert {(c["scenario"], c in merged) for c in inc} == {("RUN_3B", False)}
+
+
+def test_suite_merges_jeod_aero_rows_of_run_6b(tmp_path, shared, capsys):
+    """RUN_6B: JEOD's density (aero file) is compared on the rows common to the state, RNP and
+    aero files; the density must agree to the paper's density tolerance (TC5, 1e-13 kg/m^3)
+    and the planet-fixed position to RUN_6B's position tolerance (0.1 m)."""
+    code = main(
+        [
+            *("suite", "--out", str(tmp_path), "--scenarios", "RUN_6B"),
+            *("--jeod-dir", str(shared / "reference" / "jeod")),
+        ]
+    )
+    out = capsys.readouterr().out
+    print(out[-1200:])
+    assert code == 0
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    merged = [c for c in summary["scenarios"]["RUN_6B"] if c["b"].startswith("jeod state+RNP")]
+    assert len(merged) == 2 and all("+aero" in c["b"] for c in merged)
+    for c in merged:
+        rho = next(x for x in c["criteria"] if x["quantity"] == "density")
+        ecef = next(x for x in c["criteria"] if x["quantity"] == "pos_ecef")
+        print(
+            f"RUN_6B {c['a']} vs JEOD: density {rho['value']:.3e} kg/m^3, r_ecef {ecef['value']:.3e} m"
+        )
+        assert rho["status"] != "NOT_COMPARABLE" and ecef["status"] != "NOT_COMPARABLE"
+        assert rho["value"] < 1e-13 and ecef["value"] < 0.1
+
+
+def test_suite_refuses_a_wrong_jeod_dir(tmp_path, capsys):
+    """A misspelled --jeod-dir is exit 2 naming the path; a folder without any JEOD state log
+    is exit 2 naming the file pattern expected. Nothing is run."""
+    missing = tmp_path / "jeod-typo"
+    code = main(
+        ["suite", "--out", str(tmp_path / "o1"), "--scenarios", "RUN_2", "--jeod-dir", str(missing)]
+    )
+    err = capsys.readouterr().err
+    print(err.strip())
+    assert code == 2 and str(missing) in err and "no such folder" in err
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    (empty / "RUN_3B_log_aero.csv").write_text("t\n0\n")
+    code = main(
+        ["suite", "--out", str(tmp_path / "o2"), "--scenarios", "RUN_2", "--jeod-dir", str(empty)]
+    )
+    err = capsys.readouterr().err
+    print(err.strip())
+    assert code == 2 and str(empty) in err and "<RUN>_log_state_ASCII.csv" in err
+    assert not (tmp_path / "o1").exists() and not (tmp_path / "o2").exists()

@@ -6,7 +6,22 @@ Pairs compared for each scenario:
   no other force);
 - reference vs reference-parity (the fast integrator against the JEOD-parity one);
 - reference and reference-parity vs JEOD's logged rows, when ``--jeod-dir`` points at a folder of
-  JEOD/Trick ASCII logs named ``<RUN>_log_state_ASCII.csv``.
+  JEOD/Trick ASCII logs named ``<RUN>_log_state_ASCII.csv`` (a given folder that does not exist,
+  or holds no such file, is an input error: exit 2, rather than a suite that silently compares
+  nothing with JEOD).
+
+JEOD's rows come in up to three files per run: the state (``<RUN>_log_state_ASCII.csv``), the
+Earth orientation (``RUN_6B_log_Earth_RNP_ascii.csv``: R, N, P and T_j2000_to_ecef depend only
+on time, and every run has the same epoch, so RUN_6B's file serves every run) and, for RUN_6B,
+the aerodynamics (``RUN_6B_log_aero.csv``: density and aero force). The files were logged on
+different windows, and a log may not hold NaN, so the suite does TWO comparisons against JEOD:
+
+- ``jeod`` = the state file alone, on all its rows (criteria needing the Earth orientation,
+  e.g. RUN_3B's planet-fixed position, are NOT_COMPARABLE there: no T_j2000_to_ecef);
+- ``jeod state+RNP`` (``+aero`` for RUN_6B) = the inner join of the files
+  (:func:`dyncomp.importers.jeod.merge_logs`), on their common rows only: r_ecef is derived
+  from JEOD's own logged T_j2000_to_ecef and r_j2000 (RUN_3B's pos_ecef criterion), and
+  RUN_6B's density and aero force become comparable.
 
 Then the analytic checks of CRITERIA.md (:mod:`dyncomp.analytic.checks`) run on the logs of each
 reference federate (reference and reference-parity) for the scenarios run; a failing pass check
@@ -93,13 +108,65 @@ def _analytic_applies(scenario) -> bool:
     )
 
 
-def _jeod_state_file(jeod_dir: Path, scenario_id: str) -> Path | None:
-    """JEOD's state log for a scenario. JEOD's RUN_6C rows were made with the 48-s burn, so they
-    belong to RUN_6C_VAL, not to RUN_6C."""
+JEOD_STATE_PATTERN = "<RUN>_log_state_ASCII.csv"
+#: JEOD's Earth-orientation rows: a function of time only, same epoch in every run
+JEOD_RNP_FILE = "RUN_6B_log_Earth_RNP_ascii.csv"
+#: JEOD's aerodynamics rows (density, aero force) per run
+JEOD_AERO_FILES = {"RUN_6B": "RUN_6B_log_aero.csv"}
+
+
+def _jeod_run(scenario_id: str) -> str | None:
+    """The JEOD run whose rows belong to a scenario. JEOD's RUN_6C rows were made with the
+    48-s burn, so they belong to RUN_6C_VAL, not to RUN_6C."""
     if scenario_id == "RUN_6C":
         return None
-    run = "RUN_6C" if scenario_id == "RUN_6C_VAL" else scenario_id
-    return jeod_dir / f"{run}_log_state_ASCII.csv"
+    return "RUN_6C" if scenario_id == "RUN_6C_VAL" else scenario_id
+
+
+def _jeod_state_file(jeod_dir: Path, scenario_id: str) -> Path | None:
+    """JEOD's state log for a scenario (None: JEOD has no rows of this scenario)."""
+    run = _jeod_run(scenario_id)
+    return None if run is None else jeod_dir / f"{run}_log_state_ASCII.csv"
+
+
+def check_jeod_dir(jeod_dir: Path) -> None:
+    """Refuse a --jeod-dir that does not exist or holds no JEOD state log."""
+    if not jeod_dir.is_dir():
+        raise DyncompInputError(
+            f"--jeod-dir {jeod_dir}: no such folder (it should hold JEOD's ASCII logs named "
+            f"{JEOD_STATE_PATTERN}, e.g. ../shared/reference/jeod)"
+        )
+    if not any(jeod_dir.glob("*_log_state_ASCII.csv")):
+        raise DyncompInputError(
+            f"--jeod-dir {jeod_dir}: no JEOD state log in this folder (expected files named "
+            f"{JEOD_STATE_PATTERN}, e.g. RUN_3B_log_state_ASCII.csv)"
+        )
+
+
+def jeod_logs(jeod_dir: Path, scenario_id: str) -> dict[str, FederateLog]:
+    """JEOD's rows of a scenario as logs to compare with: ``{"jeod": state}`` and, when the
+    Earth-RNP (and, for RUN_6B, aero) files are there, ``{"jeod state+RNP[+aero]": inner
+    join}`` (module docstring). Empty when JEOD has no state log of the scenario."""
+    from dyncomp.importers.jeod import import_jeod_csv, merge_logs
+
+    state_file = _jeod_state_file(jeod_dir, scenario_id)
+    if state_file is None or not state_file.is_file():
+        return {}
+    state = import_jeod_csv(state_file, scenario_id)
+    out = {"jeod": state}
+    merged, name = state, "jeod state"
+    rnp_file = jeod_dir / JEOD_RNP_FILE
+    if rnp_file.is_file():
+        merged = merge_logs(merged, import_jeod_csv(rnp_file, scenario_id, kind="earth_rnp"))
+        name += "+RNP"
+    aero = JEOD_AERO_FILES.get(_jeod_run(scenario_id) or "")
+    if aero is not None and (jeod_dir / aero).is_file():
+        merged = merge_logs(merged, import_jeod_csv(jeod_dir / aero, scenario_id, kind="aero"))
+        name += "+aero"
+    if merged is not state:
+        merged.meta["federate"] = name
+        out[name] = merged
+    return out
 
 
 def run_suite(
@@ -110,9 +177,10 @@ def run_suite(
 ) -> SuiteOutcome:
     from dyncomp.analytic.checks import run_checks
     from dyncomp.compare import compare_logs
-    from dyncomp.importers.jeod import import_jeod_csv
     from dyncomp.report import write_html, write_json, write_junit
 
+    if jeod_dir is not None:
+        check_jeod_dir(jeod_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     ids = list(scenario_ids) if scenario_ids else [s.id for s in list_scenarios()]
     plan: list[tuple[object, list[str]]] = []
@@ -146,13 +214,11 @@ def run_suite(
         pairs = [("reference", "reference-parity")]
         if "analytic" in logs:
             pairs.insert(0, ("reference", "analytic"))
-        if jeod_dir is not None:
-            jeod_file = _jeod_state_file(jeod_dir, scenario.id)
-            if jeod_file is not None and jeod_file.is_file():
-                logs["jeod"] = import_jeod_csv(jeod_file, scenario.id)
-                pairs += [("reference", "jeod"), ("reference-parity", "jeod")]
+        peers = jeod_logs(jeod_dir, scenario.id) if jeod_dir is not None else {}
+        logs.update(peers)
+        pairs += [(a, p) for p in peers for a in ("reference", "reference-parity")]
         for a, b in pairs:
-            if b == "jeod":
+            if b in peers:
                 outcome.peer_results.add(len(outcome.results))
             outcome.results.append(compare_logs(logs[a], logs[b]))
     ran = [sc.id for sc, _ in plan]
