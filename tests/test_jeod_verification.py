@@ -81,8 +81,11 @@ def _check(res, mode: str, scenario: str) -> None:
         print(f"  {scenario} {mode} {r.id}: {val}{tol} at t = {r.t_of_max_s}")
     assert res.pass_results, "no pass criterion evaluated"
     for r in res.pass_results:
-        if r.criterion.quantity == "density":
-            continue  # JEOD's state file has no density: tested on RUN_6B's aero rows below
+        if r.criterion.quantity == "density" and scenario != "RUN_6B":
+            # JEOD's state file has no density (only RUN_6B's aero rows do, tested below):
+            # the criterion must say so, never pass or fail silently.
+            assert r.status == "NOT_COMPARABLE" and "rho_kgpm3" in r.reason, (r.status, r.reason)
+            continue
         assert r.value is not None, f"{r.id}: not comparable ({r.reason})"
         assert r.value <= r.tolerance / 10.0, (
             f"{scenario} {mode} {r.id}: margin {r.margin:.3g} < 10"
@@ -128,7 +131,7 @@ def test_run6b_density_vs_jeod_aero_rows(runs, jeod):
     for mode in MODES:
         log = runs[("RUN_6B", mode)]
         idx = np.searchsorted(log.t, j.t)
-        assert np.allclose(log.t[idx], j.t)
+        assert np.array_equal(log.t[idx], j.t)
         rho = log.columns["rho_kgpm3"][idx]
         d_abs = np.max(np.abs(rho - rho_j))
         d_rel = np.max(np.abs(rho / rho_j - 1.0))
@@ -193,6 +196,7 @@ def test_run6b_aero_force_is_that_of_the_last_stage(runs, jeod):
     for mode in MODES:
         log = runs[("RUN_6B", mode)]
         idx = np.searchsorted(log.t, j.t)
+        assert np.array_equal(log.t[idx], j.t)
         fa = log.vec("f_aero_struct", "N")[idx]
         ok = j.t > 0
         rel = np.linalg.norm(fa - fj, axis=1)[ok] / np.linalg.norm(fj, axis=1)[ok]
@@ -234,6 +238,7 @@ def test_gravity_field_of_jeods_logs_is_ggm05c(runs, jeod):
         c = {k: np.asarray(v) for k, v in _core.run_scenario(json.dumps(cfg))["columns"].items()}
     r = np.column_stack([c[f"r_j2000_{a}_m"] for a in "xyz"])
     idx = np.searchsorted(c["t_s"], j.t)
+    assert np.array_equal(c["t_s"][idx], j.t)
     d_coef = float(np.max(np.linalg.norm(r[idx] - j.vec("r_j2000", "m"), axis=1)))
     print(
         f"RUN_3B vs JEOD, J2000 / planet-fixed: GGM05C {d_ggm['pos_j2000']:.3e} / "
@@ -259,6 +264,7 @@ def test_point_mass_mu_of_jeods_logs(runs, jeod):
     c = {k: np.asarray(v) for k, v in _core.run_scenario(json.dumps(cfg))["columns"].items()}
     r = np.column_stack([c[f"r_j2000_{a}_m"] for a in "xyz"])
     idx = np.searchsorted(c["t_s"], j.t)
+    assert np.array_equal(c["t_s"][idx], j.t)
     d_gem = float(np.max(np.linalg.norm(r[idx] - j.vec("r_j2000", "m"), axis=1)))
     print(f"RUN_8A vs JEOD: mu {mu!r}: {pos:.3e} m; mu 3.98600436e14: {d_gem:.3e} m")
     assert mu == 3.986004415e14
@@ -283,6 +289,7 @@ def test_rnp_update_interval_of_jeods_logs(runs, jeod):
             r = np.column_stack([np.asarray(out[f"r_j2000_{a}_m"]) for a in "xyz"])
             t = np.asarray(out["t_s"])
         idx = np.searchsorted(t, j.t)
+        assert np.array_equal(t[idx], j.t)
         d[interval] = float(np.max(np.linalg.norm(r[idx] - j.vec("r_j2000", "m"), axis=1)))
     print(
         "RUN_3B parity vs JEOD by RNP refresh interval: "
