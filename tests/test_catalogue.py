@@ -301,49 +301,91 @@ def test_full_is_the_paper_configuration():
     assert (s["atmosphere"]["f107_sfu"], s["atmosphere"]["ap"]) == (128.8, 15.7)
     assert s["wrenches"] == [] and s["mass"]["config"] == "iss"
     assert any("Left open by the paper" in n for n in s["notes"])
-    assert load_scenario("FULL").required_models() == [
-        *("point_mass_gravity", "earth_orientation", "spherical_harmonics", "ephemeris_de405"),
-        *("third_body", "atmosphere_met2", "drag", "rotation", "gravity_gradient_torque"),
+    # the paper's full configuration: 8x8 field, Sun and Moon, MET drag, GG torque, no wrench
+    req, logged_only = _expected_models(
+        field_degree=8, sun_moon=True, drag="met", gg_torque=True, wrenches=False
+    )
+    assert load_scenario("FULL").required_models() == req
+    assert load_scenario("FULL").logged_only_models() == logged_only == []
+
+
+def _expected_models(
+    field_degree: int, sun_moon: bool, drag: str, gg_torque: bool, wrenches: bool
+) -> tuple[list[str], list[str]]:
+    """(required, logged-only) models of a run from its physics, independently of the
+    catalogue's code (SCENARIOS.md sec. 11-12): every run has a point-mass Earth, propagates
+    the attitude, logs the Earth orientation (R, N, P, ECEF) and the MET atmosphere; a field of
+    degree > 0 needs the harmonics and the Earth orientation (field rotation); Sun/Moon needs
+    the DE405 ephemeris and third-body gravity; drag ``"met"`` (MET density) needs MET and the
+    Earth orientation (geodetic position) in the dynamics, ``"constant"`` only the drag."""
+    dyn = {"point_mass_gravity", "rotation"}
+    if field_degree > 0:
+        dyn |= {"spherical_harmonics", "earth_orientation"}
+    if sun_moon:
+        dyn |= {"ephemeris_de405", "third_body"}
+    if drag != "off":
+        dyn.add("drag")
+    if drag == "met":
+        dyn |= {"atmosphere_met2", "earth_orientation"}
+    if gg_torque:
+        dyn.add("gravity_gradient_torque")
+    if wrenches:
+        dyn.add("wrenches")
+    logged = {"earth_orientation", "atmosphere_met2"}
+    order = list(MODEL_VOCABULARY)
+    assert (dyn | logged) <= set(order), sorted((dyn | logged) - set(order))
+    req = sorted(dyn | logged, key=order.index)
+    return req, [m for m in req if m not in dyn]
+
+
+def _run_table(shared: Path) -> dict[str, dict[str, str]]:
+    text = (shared / "spec" / "SCENARIOS.md").read_text()
+    sec = text[text.index("## 12. Per-run table") : text.index("### Checkpoint")]
+    rows = [
+        [c.strip().replace("**", "") for c in ln.strip().strip("|").split("|")]
+        for ln in sec.splitlines()
+        if ln.startswith("|") and not ln.startswith("|---")
     ]
-    assert load_scenario("FULL").logged_only_models() == []
+    return {r[0]: dict(zip(rows[0], r, strict=True)) for r in rows[1:] if r[0].startswith("RUN_")}
 
 
-def test_required_models_examples():
-    cases = {
-        "RUN_2": (
-            ["point_mass_gravity", "earth_orientation", "atmosphere_met2", "rotation"],
-            ["earth_orientation", "atmosphere_met2"],
-        ),
-        "RUN_6A": (
-            ["point_mass_gravity", "earth_orientation", "atmosphere_met2", "drag", "rotation"],
-            ["earth_orientation", "atmosphere_met2"],
-        ),
-        "RUN_6B": (
-            ["point_mass_gravity", "earth_orientation", "atmosphere_met2", "drag", "rotation"],
-            [],
-        ),
-        "RUN_9C": (
-            ["point_mass_gravity", "earth_orientation", "atmosphere_met2", "rotation", "wrenches"],
-            ["earth_orientation", "atmosphere_met2"],
-        ),
-        "RUN_7A": (
-            [
-                "point_mass_gravity",
-                "earth_orientation",
-                "spherical_harmonics",
-                "ephemeris_de405",
-                "third_body",
-                "atmosphere_met2",
-                "rotation",
-            ],
-            ["atmosphere_met2"],
-        ),
-    }
-    for sid, (req, lo) in cases.items():
-        sc = load_scenario(sid)
-        print(sid, sc.required_models(), sc.logged_only_models())
-        assert sc.required_models() == req
-        assert sc.logged_only_models() == lo
+def test_required_models_follow_the_run_table(shared):
+    """Every run of SCENARIOS.md sec. 12: the required and logged-only models derived from the
+    table's physics columns (Earth grav, Sun/Moon, GG torque, drag, forces / torques)."""
+    table = _run_table(shared)
+    assert len(table) == 26, f"SCENARIOS.md sec. 12: expected 26 runs, found {len(table)}"
+    for run, row in table.items():
+        grav = row["Earth grav"]
+        degree = 0 if grav == "spherical" else int(re.fullmatch(r"(\d)x\1", grav).group(1))
+        drag_txt = row["drag"]
+        drag = "off" if drag_txt == "off" else ("met" if "MET rho" in drag_txt else "constant")
+        assert drag != "constant" or "constant rho" in drag_txt, (run, drag_txt)
+        req, logged_only = _expected_models(
+            field_degree=degree,
+            sun_moon=row["Sun/Moon"] == "on",
+            drag=drag,
+            gg_torque=row["GG torque"] == "on",
+            wrenches=row["forces / torques"] != "none",
+        )
+        sc = load_scenario(run)
+        print(f"{run:8s} {grav:9s} drag={drag:8s} -> {sc.required_models()} lo={logged_only}")
+        assert sc.required_models() == req, run
+        assert sc.logged_only_models() == logged_only, run
+    # the 48-s validation variant of 6C needs what 6C needs
+    assert (
+        load_scenario("RUN_6C_VAL").required_models() == load_scenario("RUN_6C").required_models()
+    )
+
+
+def test_model_vocabulary_is_the_engines():
+    """The catalogue's vocabulary (the one Python list) and the Rust engine's built models are
+    the same set: a model added on one side only fails here."""
+    from dyncomp import _core
+
+    built = list(_core.available_models())
+    print(f"catalogue: {sorted(MODEL_VOCABULARY)}\nengine:    {sorted(built)}")
+    assert len(set(MODEL_VOCABULARY)) == len(MODEL_VOCABULARY)
+    assert set(MODEL_VOCABULARY) == set(built)
 
 
 # --- data files -----------------------------------------------------------------------------

@@ -39,6 +39,7 @@ from typing import TextIO
 
 from dyncomp import DyncompInputError
 from dyncomp.catalogue import list_scenarios, load_scenario
+from dyncomp.catalogue.scenario import TRANSLATIONAL_FORCE_MODELS
 from dyncomp.federates import FEDERATES, check_models
 from dyncomp.logio import FederateLog, write_log
 
@@ -101,8 +102,9 @@ CHECK_FEDERATES = ("reference", "reference-parity")
 
 
 def _analytic_applies(scenario) -> bool:
-    translational = {"spherical_harmonics", "third_body", "drag", "wrenches"}
-    return not (translational & set(scenario.required_models())) and scenario.test_case in (
+    return not (
+        set(TRANSLATIONAL_FORCE_MODELS) & set(scenario.required_models())
+    ) and scenario.test_case in (
         "TC1",
         "TC2",
     )

@@ -36,6 +36,11 @@ RUN_DIR = SCENARIO_DIR / "runs"
 
 TEST_CASES = ("TC1", "TC2", "TC3", "TC4", "TC5", "TC6", "TC7", "TC8", "TC9", "TC10", "FULL")
 
+#: The model vocabulary: THE one Python list of the models a scenario can need (names of
+#: ``required_models()``, in this order). It must equal the Rust engine's
+#: ``dyncomp._core.available_models()`` once every model is built (tests/test_catalogue.py
+#: checks the two sets, so a model added on one side only fails a test); :func:`_models` maps
+#: every name to the settings that need it.
 MODEL_VOCABULARY = (
     "point_mass_gravity",
     "earth_orientation",
@@ -48,6 +53,10 @@ MODEL_VOCABULARY = (
     "wrenches",
     "gravity_gradient_torque",
 )
+
+#: the models of MODEL_VOCABULARY that add translational accelerations to the point-mass
+#: Earth (a scenario needing none of them has Keplerian translational motion)
+TRANSLATIONAL_FORCE_MODELS = ("spherical_harmonics", "third_body", "drag", "wrenches")
 
 MODES = ("reference", "reference-parity")
 
@@ -887,7 +896,12 @@ def _models(s: dict[str, Any]) -> tuple[list[str], list[str]]:
         "earth_orientation": True,  # ECEF position and R, N, P are logged in every run
         "atmosphere_met2": s["atmosphere"]["model"] == "met2",  # MET computed and logged
     }
-    required = [m for m in MODEL_VOCABULARY if dyn.get(m) or logged.get(m)]
+    if set(dyn) != set(MODEL_VOCABULARY) or not set(logged) <= set(dyn):
+        off = sorted((set(dyn) | set(logged)) ^ set(MODEL_VOCABULARY))
+        raise RuntimeError(  # a programming error: the mapping and the vocabulary disagree
+            f"catalogue model mapping out of step with MODEL_VOCABULARY: {off}"
+        )
+    required = [m for m in MODEL_VOCABULARY if dyn[m] or logged.get(m)]
     logged_only = [m for m in required if not dyn.get(m)]
     return required, logged_only
 
