@@ -224,6 +224,43 @@ def test_broken_tc10_fails(logs):
             assert st["TC10.pitch_period"] == FAIL and st["TC10.oop_period"] == FAIL
 
 
+def test_tc10_integration_checks_are_tight(logs):
+    """Against the independent integration the checks are tight (1e-9 relative, 1e-7 deg): a
+    1e-7 clock error, far inside the theory's 0.2 %, fails the integration period checks; a
+    1e-6 deg attitude offset about body Y fails the attitude check and nothing else."""
+    sid = "RUN_10A"
+    log = logs[(sid, "reference")]
+    res = run_checks([sid], "reference", {(sid, "reference"): log})
+    _show(res)
+    st = {r.id: r for r in res}
+    att = st["TC10.attitude_integration"]
+    print(f"{sid}: attitude vs integration {att.value:.3e} deg (tolerance {att.tolerance} deg)")
+    assert att.status == PASS and att.value < ck.TC10_ATTITUDE_DEG
+    for cid in ("pitch_period", "pitch_amplitude", "oop_period", "oop_amplitude"):
+        r = st[f"TC10.{cid}_integration" if cid.startswith("pitch") else f"TC10.{cid}"]
+        print(f"  {r.id}: |rel err| {abs(r.value / r.expected - 1):.2e}")
+        assert r.status == PASS and abs(r.value / r.expected - 1) < ck.TC10_INTEGRATION_REL
+    assert st["TC10.oop_period_linear"].status == PASS
+
+    slow = copy.deepcopy(log)
+    slow.columns["t_s"] = slow.columns["t_s"] * (1.0 + 1e-7)
+    st = {r.id: r.status for r in run_checks([sid], "reference", {(sid, "reference"): slow})}
+    print("clock x(1 + 1e-7):", st)
+    assert st["TC10.pitch_period_integration"] == FAIL and st["TC10.oop_period"] == FAIL
+    assert st["TC10.pitch_period"] == PASS and st["TC10.oop_period_linear"] == PASS
+
+    tilted = copy.deepcopy(log)
+    tm = passive_rot(1, math.radians(1e-6)) @ tilted.mat("T_j2000_body")
+    for i in range(3):
+        for j in range(3):
+            tilted.columns[f"T_j2000_body_{i}{j}"] = tm[:, i, j].copy()
+    res = run_checks([sid], "reference", {(sid, "reference"): tilted})
+    st = {r.id: r for r in res}
+    print(f"tilted 1e-6 deg: attitude {st['TC10.attitude_integration'].value:.3e} deg")
+    assert st["TC10.attitude_integration"].status == FAIL
+    assert abs(st["TC10.attitude_integration"].value - 1e-6) < 1e-8
+
+
 def test_a_log_without_attitude_fails_with_the_reason(logs):
     b = _broken(logs, "RUN_10A")
     del b.columns["T_j2000_body_00"]

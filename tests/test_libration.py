@@ -1,6 +1,7 @@
 """TC10 libration: the period/amplitude estimator on synthetic signals and on a pendulum solved
 with scipy, the theory against the paper's and SCENARIOS.md's numbers, and PAPER_10A, RUN_10A-D
-on the reference federate against the exact expectations (periods 0.2 %, amplitudes 2 %)."""
+on the reference federate against the theory (periods 0.2 %, amplitudes 2 %) and the
+independent integration (1e-9 relative, attitude 1e-7 deg)."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from dyncomp.analytic import libration as lib
+from dyncomp.analytic.checks import TC10_ATTITUDE_DEG, TC10_INTEGRATION_REL
 from dyncomp.catalogue import load_scenario
 from dyncomp.federates import run_federate
 
@@ -199,11 +201,14 @@ def test_libration_periods_and_amplitudes(analyses, sid):
     }
     for k, v in rel.items():
         print(f"  {k}: {v - 1:+.2e}")
-    # the exact expectations: the two integrations agree far inside the criteria
-    assert abs(rel["pitch period vs integration"] - 1) < 1e-6
-    assert abs(rel["oop period vs integration"] - 1) < 1e-6
-    assert abs(rel["pitch amplitude vs integration"] - 1) < 1e-6
-    assert abs(rel["oop amplitude vs integration"] - 1) < 1e-6
+    # the exact expectations: the two integrations agree far inside the theory criteria, to
+    # the checks' integration tolerances (1e-9 relative; attitude 1e-7 deg row by row)
+    for k in ("pitch period", "oop period", "pitch amplitude", "oop amplitude"):
+        assert abs(rel[f"{k} vs integration"] - 1) < TC10_INTEGRATION_REL, k
+    att = s["attitude_vs_integration_max_deg"]
+    print(f"  attitude vs integration: max {att:.2e} deg over {an.times_s.size} rows")
+    assert an.attitude_error_rad.shape == an.times_s.shape
+    assert att < TC10_ATTITUDE_DEG
     # the pendulum: periods within 0.2 % always; amplitude within 2 % plus the orbit-rate
     # forced amplitude in an eccentric orbit
     assert abs(rel["pitch period vs pendulum"] - 1) < 2e-3

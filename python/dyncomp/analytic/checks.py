@@ -31,9 +31,18 @@ TC5_TOL_M = 1e-3
 TC8_TOL_RAD = 1e-10
 #: TC9: 9C vs 9A and 9D vs 9B, attitude [rad] and body rate [rad/s]
 TC9_TOL_RAD = 1e-12
-#: TC10: relative tolerances on libration periods and amplitudes (vs the exact expectation)
+#: TC10: relative tolerances on libration periods and amplitudes vs the theory (nonlinear
+#: pendulum, coupled linear roll-yaw): the issue's 0.2 % and 2 %
 TC10_PERIOD_REL = 2e-3
 TC10_AMPLITUDE_REL = 2e-2
+#: TC10: relative tolerance on periods and amplitudes vs the independent integration (the same
+#: estimator on scipy DOP853 at rtol 1e-12). Measured agreement <= 1.6e-11 on every TC10 run,
+#: reference and parity; 1e-9 leaves a factor 60 and still sees a 1e-9 clock or scale error.
+TC10_INTEGRATION_REL = 1e-9
+#: TC10: attitude vs the independent integration, max angle over the run [deg]. Measured
+#: <= 6.4e-10 deg (the integration's own error: |T T^T - I| reaches 4e-12 over 8 h);
+#: 1e-7 deg leaves a factor 150 and is 1e6 times tighter than the paper's 0.1 deg.
+TC10_ATTITUDE_DEG = 1e-7
 #: TC6: the paper's ideal end states
 TC6_IDEAL = {
     "RUN_6C": ("inc", 31.4, 51.6),
@@ -636,7 +645,7 @@ def tc10_results(sid: str, federate: str, an: lib.LibrationAnalysis) -> list[Che
             "pitch libration period vs an independent integration (scipy, 1e-12)",
             mp.period_s,
             ep.period_s,
-            TC10_PERIOD_REL * ep.period_s,
+            TC10_INTEGRATION_REL * ep.period_s,
             "s",
             common,
         ),
@@ -647,7 +656,7 @@ def tc10_results(sid: str, federate: str, an: lib.LibrationAnalysis) -> list[Che
             "pitch libration amplitude vs an independent integration (scipy, 1e-12)",
             deg(mp.amplitude),
             deg(ep.amplitude),
-            TC10_AMPLITUDE_REL * deg(ep.amplitude),
+            TC10_INTEGRATION_REL * deg(ep.amplitude),
             "deg",
             common,
         ),
@@ -660,7 +669,7 @@ def tc10_results(sid: str, federate: str, an: lib.LibrationAnalysis) -> list[Che
             f"{an.linear['out_of_plane_uncoupled_s']:.2f} s (T/(2 sqrt k))",
             mo.period_s,
             eo.period_s,
-            TC10_PERIOD_REL * eo.period_s,
+            TC10_INTEGRATION_REL * eo.period_s,
             "s",
             common,
         ),
@@ -672,7 +681,30 @@ def tc10_results(sid: str, federate: str, an: lib.LibrationAnalysis) -> list[Che
             "linear: the initial 1 deg",
             deg(mo.amplitude),
             deg(eo.amplitude),
-            TC10_AMPLITUDE_REL * deg(eo.amplitude),
+            TC10_INTEGRATION_REL * deg(eo.amplitude),
+            "deg",
+            common,
+        ),
+        make_result(
+            "TC10.oop_period_linear",
+            [sid],
+            federate,
+            "out-of-plane libration period vs the roll-yaw coupled linear theory "
+            "T/sqrt(1 + 3k) (0.2 %)",
+            mo.period_s,
+            an.linear["out_of_plane_coupled_s"],
+            TC10_PERIOD_REL * an.linear["out_of_plane_coupled_s"],
+            "s",
+            common,
+        ),
+        make_result(
+            "TC10.attitude_integration",
+            [sid],
+            federate,
+            "attitude vs the independent integration: max angle of T_log T_int^T over the run",
+            s["attitude_vs_integration_max_deg"],
+            0.0,
+            TC10_ATTITUDE_DEG,
             "deg",
             common,
         ),

@@ -364,6 +364,10 @@ class LibrationAnalysis:
     times_s: np.ndarray
     pitch_rad: np.ndarray
     oop_rad: np.ndarray
+    #: the integration's attitude series, for the row-by-row attitude check
+    exact_t_j2000_body: np.ndarray | None = None
+    #: angle of the rotation between the log's and the integration's attitude, per row [rad]
+    attitude_error_rad: np.ndarray | None = None
 
     def summary(self) -> dict:
         d = {
@@ -392,6 +396,10 @@ class LibrationAnalysis:
             "oop_offset_linear_coupled_deg": math.degrees(self.linear_coupled_oop["mean_rad"]),
             "oop_offset_measured_deg": math.degrees(self.measured_oop.offset),
         }
+        if self.attitude_error_rad is not None:
+            d["attitude_vs_integration_max_deg"] = math.degrees(
+                float(np.max(self.attitude_error_rad))
+            )
         return d
 
 
@@ -409,6 +417,8 @@ def orbit_period(cfg: dict) -> tuple[float, float, float]:
 
 def analyse_libration(log, cfg: dict) -> LibrationAnalysis:
     """Measure a TC10 log and compute every expectation (module docstring)."""
+    from dyncomp.compare.rotations import rotation_angle
+
     t, pitch, oop = log_libration_angles(log)
     t_orb, n, ecc = orbit_period(cfg)
     k, _i_a, _i_t = inertia_ratio_k(cfg["mass"]["inertia_body_kgm2"])
@@ -427,6 +437,8 @@ def analyse_libration(log, cfg: dict) -> LibrationAnalysis:
     ex_p = fit_oscillation(t, pe, lin["pitch_s"], known)
     ex_o = fit_oscillation(t, oe, lin["out_of_plane_coupled_s"])
     return LibrationAnalysis(
+        exact_t_j2000_body=ref["T"],
+        attitude_error_rad=rotation_angle(log.mat("T_j2000_body"), ref["T"]),
         scenario=str(log.meta.get("scenario", cfg.get("id", "?"))),
         t_orb_s=t_orb,
         ecc=ecc,
