@@ -5,20 +5,13 @@
 use dyncomp_atmos::{
     met_atmosphere, met_atmosphere_with, AtmosError, MetFlavor, MetInputs, MetOptions,
 };
-
-const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared");
+use dyncomp_math::read_shared;
 
 /// TJT of the JEOD verification runs' UTC 2000-01-01 01:31:48.0 (TJT = MJD - 40000).
 const TJT_VERIF: f64 = 11544.0 + (1.0 * 3600.0 + 31.0 * 60.0 + 48.0) / 86400.0;
 
-fn read(path: &str) -> String {
-    std::fs::read_to_string(path).unwrap_or_else(|e| {
-        panic!("reference data missing: {path}: {e} (the shared/ folder must sit beside the repo)")
-    })
-}
-
 fn jeod_rows(name: &str) -> Vec<[f64; 6]> {
-    let text = read(&format!("{SHARED}/reference/met/{name}.csv"));
+    let text = read_shared(&format!("reference/met/{name}.csv"));
     let mut lines = text.lines();
     let header = lines.next().expect("empty table");
     assert_eq!(
@@ -94,9 +87,7 @@ fn jeod_verification_tables_every_row() {
 
 /// Value and number of printed significant digits / decimals of a TM sample output.
 fn sample_values() -> std::collections::HashMap<String, String> {
-    let text = read(&format!(
-        "{SHARED}/data/met/MET_V2_TM_sample_calculation.txt"
-    ));
+    let text = read_shared("data/met/MET_V2_TM_sample_calculation.txt");
     text.lines()
         .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
         .filter_map(|l| {

@@ -11,7 +11,7 @@ use dyncomp_dynamics::{
     quat_multiply, quat_normalize, quat_sign_continuity, quat_to_transform, rk4_step, Dop853,
     Dop853Settings, OdeSystem, Quat,
 };
-use dyncomp_math::{inverse, mat_mul, norm, transpose, Mat3, Vec3};
+use dyncomp_math::{inverse, mat_mul, norm, read_shared, transpose, Mat3, Vec3};
 
 const MU: f64 = 3.986004415e14;
 const H: f64 = 0.03125;
@@ -31,12 +31,8 @@ struct Row {
 }
 
 fn load(run: &str) -> Vec<Row> {
-    let path = format!(
-        "{}/../../../shared/reference/jeod/{run}_log_state_ASCII.csv",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let text = std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("JEOD reference rows missing: {path}: {e}"));
+    let path = format!("reference/jeod/{run}_log_state_ASCII.csv");
+    let text = read_shared(&path);
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().expect("empty file").split(',').collect();
     let col = |name: &str| {

@@ -2,13 +2,10 @@
 //! P, N, R are logged transposed; Tpfix conventional; eq_equi in seconds of time.
 
 use dyncomp_frames::{earth_orientation, ParityEarthOrientation};
-use dyncomp_math::Mat3;
+use dyncomp_math::{read_shared, Mat3};
 use dyncomp_time::TimeModel;
 
-const RNP_CSV: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../../shared/reference/jeod/RUN_6B_log_Earth_RNP_ascii.csv"
-);
+const RNP_CSV: &str = "reference/jeod/RUN_6B_log_Earth_RNP_ascii.csv";
 
 struct Row {
     t: f64,
@@ -23,9 +20,7 @@ struct Row {
 }
 
 fn rows() -> Vec<Row> {
-    let text = std::fs::read_to_string(RNP_CSV).unwrap_or_else(|e| {
-        panic!("JEOD reference rows missing at {RNP_CSV}: {e} (the shared/ folder must sit beside the repo)")
-    });
+    let text = read_shared(RNP_CSV);
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();

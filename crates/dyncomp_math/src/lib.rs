@@ -6,6 +6,9 @@
 //! RNP matrices: `rot3(a) * v` gives the components of `v` in a frame rotated by `a`
 //! about Z.
 
+pub mod shared_data;
+pub use shared_data::{read_shared, shared_path};
+
 /// A 3-vector.
 pub type Vec3 = [f64; 3];
 /// A 3x3 matrix, row-major (`m[row][col]`).
