@@ -321,20 +321,24 @@ impl De405 {
         }
     }
 
-    /// A body's state as stored (Sun, EMB barycentric; Moon geocentric): position [km] and
-    /// velocity [km/day] at the two-part Julian date `jd_tt` (the sum is the date).
-    pub fn body_state_km(
+    /// A body's state as DE405 stores it, ICRF/J2000 axes, in SI: position [m] and velocity
+    /// [m/s] at the two-part Julian date `jd_tt` (TDB/TT, the sum is the date). The origin
+    /// depends on the body (see [`De405Body`]): solar-system barycentre for the Sun and the
+    /// Earth-Moon barycentre, geocentre for the Moon.
+    pub fn body_state_j2000_m(
         &self,
         body: De405Body,
         jd_tt: (f64, f64),
     ) -> Result<(Vec3, Vec3), EphemError> {
         let (d, lo, x) = self.days_into_span(jd_tt)?;
-        let (r, _, v) = match body {
+        let (r_hi, r_lo, v_kmpd) = match body {
             De405Body::Sun => self.sun.state_km(d, lo, x),
             De405Body::Moon => self.moon.state_km(d, lo, x),
             De405Body::EarthMoon => self.emb.state_km(d, lo, x),
         };
-        Ok((r, v))
+        let r_m: Vec3 = std::array::from_fn(|i| km_dd_to_m(r_hi[i], r_lo[i]));
+        let v_mps: Vec3 = std::array::from_fn(|i| v_kmpd[i] * M_PER_KM / SECONDS_PER_DAY);
+        Ok((r_m, v_mps))
     }
 
     /// Geocentric Sun and Moon [m, m/s], ICRF/J2000 axes, at the two-part Julian date
