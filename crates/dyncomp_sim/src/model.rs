@@ -6,23 +6,24 @@
 //! body axes [rad/s] (10..13).
 
 use dyncomp_atmos::{met_atmosphere_with, MetInputs, MetOptions, MetOutput};
+use dyncomp_dynamics::{
+    euler_rigid_body, gravity_gradient_torque, quat_derivative, quat_normalize, quat_to_transform,
+};
 use dyncomp_ephem::De405;
 use dyncomp_frames::{
     earth_orientation_with_nutation, geodetic_from_ecef, gmst_seconds_jeod, jeod_ut1_tjt,
     wrap_two_pi, EarthOrientation, NutationFit, ParityEarthOrientation,
 };
-use dyncomp_gravity::{accel_third_body, accel_third_body_direct, SphericalHarmonics};
+use dyncomp_gravity::{
+    accel_point_mass, accel_third_body, accel_third_body_direct, gradient_point_mass,
+    SphericalHarmonics,
+};
 use dyncomp_math::{
     add, mat_mul, mat_t_vec, mat_vec, norm, rot3, scale, sub, transpose, Mat3, Vec3, ZERO3,
 };
 use dyncomp_time::TimeModel;
 use std::cell::Cell;
 use std::time::Instant;
-
-use crate::kernels::{
-    euler_wdot, gravity_gradient_torque, point_mass_accel, point_mass_gradient, quat_normalize,
-    quat_rate, quat_to_matrix,
-};
 
 /// Number of state components.
 pub const N: usize = 13;
@@ -339,7 +340,7 @@ impl Model {
         self.evaluations += 1;
         let (r, v, q, w) = split(y);
         // Attitude matrix of the unit quaternion (stage states are slightly off the unit sphere).
-        let t_j2000_body = quat_to_matrix(quat_normalize(q));
+        let t_j2000_body = quat_to_transform(quat_normalize(q));
         let t_body_struct = transpose(&self.t_struct_to_body);
 
         // J2000 -> Earth-fixed of this evaluation, formed once (field and, in the fast mode,
@@ -355,7 +356,7 @@ impl Model {
         let a_earth = match (&self.env.field, &t_ecef) {
             // Field evaluated in the Earth-fixed frame of the current orientation.
             (Some(f), Some(t_ecef)) => mat_t_vec(t_ecef, f.accel_ecef(mat_vec(t_ecef, r))),
-            _ => point_mass_accel(self.mu_earth, r),
+            _ => accel_point_mass(r, self.mu_earth),
         };
         prof.stop(t0, Slot::Gravity);
         let mut a_3body = ZERO3;
@@ -423,7 +424,7 @@ impl Model {
         let mut tau_gg_body = ZERO3;
         if self.gg_torque {
             let t0 = self.env.prof.start();
-            let g_j2000 = point_mass_gradient(self.mu_earth, r);
+            let g_j2000 = gradient_point_mass(r, self.mu_earth);
             self.env.prof.stop(t0, Slot::Gravity);
             let g_body = mat_mul(&mat_mul(&t_j2000_body, &g_j2000), &transpose(&t_j2000_body));
             tau_gg_body = gravity_gradient_torque(&g_body, &self.inertia);
@@ -431,8 +432,8 @@ impl Model {
         let (qdot, wdot) = if self.rotation {
             let tau = add(tau_wrench_body, tau_gg_body);
             (
-                quat_rate(q, w),
-                euler_wdot(&self.inertia, &self.inertia_inv, w, tau),
+                quat_derivative(q, w),
+                euler_rigid_body(&self.inertia, &self.inertia_inv, w, tau),
             )
         } else {
             ([0.0; 4], ZERO3)

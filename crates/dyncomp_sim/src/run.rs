@@ -3,18 +3,21 @@
 use dyncomp_math::{inverse, mat_mul, mat_vec, transpose, Mat3, Vec3, ZERO3};
 
 use crate::config::ScenarioConfig;
-use crate::kernels::{
-    euler_to_matrix, matrix_to_euler, matrix_to_quat, osculating_elements, quat_normalize,
-    quat_to_matrix, t_j2000_to_lvlh, w_inertial_from_lvlh_rate, EulerSeq,
-};
+use crate::kernels::{osculating_elements, w_inertial_from_lvlh_rate};
 use crate::model::{
     split, Drag, DragDensity, EarthMode, Env, Held, MetSettings, Model, Profiler, State,
 };
 use crate::{ModelProfile, RunOutput, RunStats, SimError};
 use dyncomp_atmos::MET_TOP_ALTITUDE_M;
-use dyncomp_dynamics::{dop853_integrate, rk4_step, Dop853Settings};
+use dyncomp_dynamics::{
+    dop853_integrate, quat_from_transform, quat_normalize, quat_to_transform, rk4_step,
+    Dop853Settings,
+};
 use dyncomp_ephem::De405;
-use dyncomp_frames::{check_ellipsoid, geodetic_from_ecef, NutationFit, ParityEarthOrientation};
+use dyncomp_frames::{
+    check_ellipsoid, euler_to_matrix, geodetic_from_ecef, lvlh_from_rv, matrix_to_euler,
+    EulerSequence, NutationFit, ParityEarthOrientation,
+};
 use dyncomp_gravity::{GravityField, SphericalHarmonics};
 use dyncomp_time::TimeModel;
 
@@ -72,9 +75,9 @@ fn invalid(cfg: &ScenarioConfig, key: &str, reason: impl Into<String>) -> SimErr
     }
 }
 
-fn seq(cfg: &ScenarioConfig, key: &str, name: &str) -> Result<EulerSeq, SimError> {
-    EulerSeq::parse(name).ok_or_else(|| {
-        invalid(cfg, key, format!("unknown Euler sequence {name:?}; use yaw_pitch_roll, roll_pitch_yaw or pitch_yaw_roll"))
+fn seq(cfg: &ScenarioConfig, key: &str, name: &str) -> Result<EulerSequence, SimError> {
+    EulerSequence::from_name(name).map_err(|e| {
+        invalid(cfg, key, format!("{e}; use yaw_pitch_roll, roll_pitch_yaw or pitch_yaw_roll (or another JEOD sequence name)"))
     })
 }
 
@@ -83,8 +86,8 @@ struct Setup {
     model: Model,
     y0: State,
     wrenches: Vec<crate::config::Wrench>,
-    seq_lvlh: EulerSeq,
-    seq_j2000: EulerSeq,
+    seq_lvlh: EulerSequence,
+    seq_j2000: EulerSequence,
     n_log: usize,
     r_eq_m: f64,
     flattening_inv: f64,
@@ -106,7 +109,7 @@ pub(crate) fn initial_attitude(cfg: &ScenarioConfig) -> Result<(Mat3, Vec3), Sim
     )?;
     let t_ref_body = euler_to_matrix(s, is.attitude_angles_rad);
     let t_j2000_body = match is.attitude_reference.as_str() {
-        "lvlh" => mat_mul(&t_ref_body, &t_j2000_to_lvlh(r, v)),
+        "lvlh" => mat_mul(&t_ref_body, &lvlh_from_rv(r, v)),
         "j2000" => t_ref_body,
         other => {
             return Err(invalid(
@@ -119,7 +122,7 @@ pub(crate) fn initial_attitude(cfg: &ScenarioConfig) -> Result<(Mat3, Vec3), Sim
     let w = match is.rate_reference.as_str() {
         "lvlh" => {
             // Body rate wrt LVLH plus the LVLH rate [0, -|h|/r^2, 0] brought into body axes.
-            let t_lvlh_body = mat_mul(&t_j2000_body, &transpose(&t_j2000_to_lvlh(r, v)));
+            let t_lvlh_body = mat_mul(&t_j2000_body, &transpose(&lvlh_from_rv(r, v)));
             w_inertial_from_lvlh_rate(&t_lvlh_body, is.rate_body_radps, r, v)
         }
         "j2000" => is.rate_body_radps,
@@ -198,7 +201,7 @@ fn setup(cfg: &ScenarioConfig) -> Result<Setup, SimError> {
         ));
     }
     let (t0, w0) = initial_attitude(cfg)?;
-    let q0 = matrix_to_quat(&t0);
+    let q0 = quat_from_transform(&t0);
     let (r, v) = (cfg.initial_state.r_j2000_m, cfg.initial_state.v_j2000_mps);
     let y0 = [
         r[0], r[1], r[2], v[0], v[1], v[2], q0[0], q0[1], q0[2], q0[3], w0[0], w0[1], w0[2],
@@ -387,8 +390,8 @@ fn log_row_untimed(
     let (_, aux) = s.model.eval(t, y, &held);
     s.model.evaluations = evals; // logging evaluations are not integration work
     let (r, v, q, w) = split(y);
-    let t_j2000_body = quat_to_matrix(q);
-    let t_lvlh_body = mat_mul(&t_j2000_body, &transpose(&t_j2000_to_lvlh(r, v)));
+    let t_j2000_body = quat_to_transform(q);
+    let t_lvlh_body = mat_mul(&t_j2000_body, &transpose(&lvlh_from_rv(r, v)));
     let el = osculating_elements(s.model.mu_earth, r, v);
     log.start_row();
     log.put("t_s", t);
