@@ -2,7 +2,8 @@
 
 * an analytic Kepler propagation (written here, evaluated in mpmath) of a RUN_2-like
   scenario: point-mass Earth, typical orbit, 8 h;
-* torque-free rigid-body motion (inertial zero rate keeps the attitude constant);
+* torque-free rigid-body motion (the asymmetric ISS spinning about a principal axis: steady
+  rate, closed-form attitude);
 * JEOD's logged rows of RUN_8A, RUN_9A and RUN_10A (../shared/reference/jeod).
 """
 
@@ -197,18 +198,40 @@ def attitude_angle_deg(t_a: np.ndarray, t_b: np.ndarray) -> np.ndarray:
     return np.degrees(np.arctan2(s, c))
 
 
-def test_torque_free_iss_zero_inertial_rate_keeps_attitude():
+def test_torque_free_iss_spin_about_a_principal_axis_is_steady():
+    """The asymmetric ISS body (products of inertia, gravity-gradient torque off) spinning at
+    1e-3 rad/s about its major principal axis (numpy's eigenvector, not a body axis): w x I w
+    = 0, so the rate stays constant and the attitude is the closed form T(t) = M(e, |w| t) T0
+    (passive rotation about the spin axis). A wrong product-of-inertia term, or a kinematics
+    sign, makes the rate wander out of the principal axis. Bounds: 1e-10 rad on the attitude
+    (TC8's constant-attitude tolerance) and 1e-12 rad/s on the rate."""
     cfg = typical()
+    inertia = np.array(cfg["mass"]["inertia_body_kgm2"])
+    evals, evecs = np.linalg.eigh(inertia)
+    e = evecs[:, 2]  # major axis: the stable spin of a rigid body
+    assert np.max(np.abs(inertia - np.diag(np.diag(inertia)))) > 1e6  # really asymmetric
+    w0 = 1e-3 * e
     cfg["initial_state"]["rate_reference"] = "j2000"
+    cfg["initial_state"]["rate_body_radps"] = w0.tolist()
     out = run(cfg)
     t = tmat(out)
-    ang = np.radians(attitude_angle_deg(t, np.repeat(t[:1], len(t), axis=0)))
-    w = np.max(np.abs(col3(out, "w_body", "_radps")))
+    ts = np.array(out["columns"]["t_s"])
+    # T' = -[w]x T with constant w: T(t) = R(t) T0, R = I - sin(a) [e]x + (1 - cos(a)) [e]x^2
+    ex = np.array([[0.0, -e[2], e[1]], [e[2], 0.0, -e[0]], [-e[1], e[0], 0.0]])
+    a = 1e-3 * ts
+    rot = (
+        np.eye(3)[None]
+        - np.sin(a)[:, None, None] * ex[None]
+        + (1.0 - np.cos(a))[:, None, None] * (ex @ ex)[None]
+    )
+    ang = np.radians(attitude_angle_deg(t, rot @ t[0]))
+    werr = np.max(np.abs(col3(out, "w_body", "_radps") - w0))
     print(
-        f"torque-free ISS, zero inertial rate: max attitude change {ang.max():.3e} rad, max |w| {w:.3e} rad/s"
+        f"ISS spin about the major axis (I = {evals[2]:.4e} kg m^2), 8 h rk4_parity: max "
+        f"attitude error vs closed form {ang.max():.3e} rad, max |w - w0| {werr:.3e} rad/s"
     )
     assert ang.max() <= 1e-10
-    assert w == 0.0
+    assert werr <= 1e-12
 
 
 def jeod_rows(shared, run_id: str) -> dict[str, np.ndarray]:
@@ -307,6 +330,9 @@ def test_jeod_rows(shared, run_id, att_tol_deg, method):
     )
     assert perr <= 1e-3
     assert aerr <= att_tol_deg
+    # a constant rate error dw turns into an attitude error dw * t: over the 28800 s the
+    # attitude bound allows dw <= att_tol / 28800 s (6e-13 rad/s; measured <= 6e-16 rad/s)
+    assert werr <= math.radians(att_tol_deg) / 28800.0
 
 
 def test_available_models_and_output_keys():
@@ -445,6 +471,7 @@ def test_field_and_third_body_vs_jeod(shared, run_id, method):
     out = run(field_case(shared, run_id, method))
     t_sim = np.array(out["columns"]["t_s"])
     idx = np.searchsorted(t_sim, ref["t"])
+    assert np.all(t_sim[idx] == ref["t"])
     r = col3(out, "r_j2000", "_m")[idx]
     r_ref = np.stack([ref["r_x"], ref["r_y"], ref["r_z"]], axis=1)
     perr = np.linalg.norm(r - r_ref, axis=1).max()
@@ -458,8 +485,18 @@ def test_field_and_third_body_vs_jeod(shared, run_id, method):
     )
     # Paper criterion 0.1 m; the brief's 1e-3 m. rk4_parity reproduces JEOD's schedule and
     # arithmetic (measured 1.5e-6 m / 8.4e-6 m): 2e-5 m guards that parity.
-    assert perr <= (2e-5 if method == "rk4_parity" else 1e-3)
+    pos_tol = 2e-5 if method == "rk4_parity" else 1e-3
+    assert perr <= pos_tol
     assert geo <= 1e-6
+    # Accelerations at the same time differ by the gravity gradient times the position
+    # difference (norm 2 mu / r^3 for the point mass; 3 mu / r^3 leaves room for the field and
+    # for JEOD logging the last RK4 stage, whose position is within ~1e-6 m of the step end):
+    # the position bound implies 7e-11 m/s^2 (parity), 3.6e-9 m/s^2 (dop853); measured
+    # <= 1.2e-11 and 4.3e-11 m/s^2.
+    r_min = np.linalg.norm(r_ref, axis=1).min()
+    a_tol = 3.0 * MU / r_min**3 * pos_tol
+    print(f"  acceleration bound from the position bound: {a_tol:.2e} m/s^2")
+    assert aerr <= a_tol
 
 
 def drag_case(run_id: str, method: str) -> dict:
@@ -492,6 +529,7 @@ def test_met_drag_vs_jeod_run6b(shared, method):
     fa_ref = np.stack([aero["Faero_x"], aero["Faero_y"], aero["Faero_z"]], axis=1)
     fmag_rel = np.abs(np.linalg.norm(fa, axis=1) / np.linalg.norm(fa_ref, axis=1) - 1).max()
     iss = np.searchsorted(t_sim, state["t"])
+    assert np.all(t_sim[iss] == state["t"])
     r = col3(out, "r_j2000", "_m")[iss]
     r_ref = np.stack([state["r_x"], state["r_y"], state["r_z"]], axis=1)
     perr = np.linalg.norm(r - r_ref, axis=1).max()
@@ -510,6 +548,17 @@ def test_met_drag_vs_jeod_run6b(shared, method):
     # step ending at t (density of t - dt), dyncomp the force of the step starting at t.
     # rk4_parity also holds the wind of the step start (JEOD): measured 1e-9 m.
     assert perr <= (1e-6 if method == "rk4_parity" else 0.1)
+    # JEOD's logged aero force (and a_nongrav = F/m) is that of the last RK4 stage of the step
+    # ending at t, with the density of t - dt (dt = 1/32 s); dyncomp's is at t. The expected
+    # relative difference is |d ln|F| / dt| dt, measured here from JEOD's own aero rows
+    # (consecutive 60-s rows). The force must agree to that, and the difference must be there
+    # (at least half of it), else the explanation is wrong.
+    ta, fa_j = aero["t"], np.linalg.norm(fa_ref, axis=1)
+    step = np.diff(ta) == 60.0
+    lag = float(np.max(np.abs(np.diff(np.log(fa_j)))[step] / 60.0)) * 0.03125
+    print(f"  expected last-stage lag |dln F/dt| dt = {lag:.3e} (from JEOD's aero rows)")
+    for name, val in (("aero force", fmag_rel), ("a_nongrav", ng_rel)):
+        assert 0.5 * lag <= val <= 1.2 * lag, (name, val, lag)
 
 
 def test_constant_density_drag_matches_hand_formula():
