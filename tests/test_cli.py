@@ -197,3 +197,14 @@ def test_suite_refuses_a_wrong_jeod_dir(tmp_path, capsys):
     print(err.strip())
     assert code == 2 and str(empty) in err and "<RUN>_log_state_ASCII.csv" in err
     assert not (tmp_path / "o1").exists() and not (tmp_path / "o2").exists()
+
+
+def test_suite_says_which_scenarios_had_no_jeod_rows(tmp_path, shared, capsys):
+    """A valid --jeod-dir without rows of a requested scenario: the suite runs it, compares it
+    with nothing from JEOD and says so."""
+    jeod = shared / "reference" / "jeod"
+    code = main(["suite", "--out", str(tmp_path), "--scenarios", "RUN_2", "--jeod-dir", str(jeod)])
+    out = capsys.readouterr().out
+    print(out[-400:])
+    assert code == 0
+    assert f"NOTE: no JEOD rows for RUN_2 (no RUN_2_log_state_ASCII.csv in {jeod})" in out

@@ -50,6 +50,8 @@ class SuiteOutcome:
     skipped: list[tuple[str, str]] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
     checks: list = field(default_factory=list)
+    #: remarks for the terminal (e.g. scenarios run without JEOD rows to compare with)
+    notes: list[str] = field(default_factory=list)
 
     #: indices into ``results`` of comparisons against imported peer logs (e.g. JEOD's rows)
     peer_results: set[int] = field(default_factory=set)
@@ -218,6 +220,12 @@ def run_suite(
             pairs.insert(0, ("reference", "analytic"))
         peers = jeod_logs(jeod_dir, scenario.id) if jeod_dir is not None else {}
         logs.update(peers)
+        if jeod_dir is not None and not peers:
+            f = _jeod_state_file(jeod_dir, scenario.id)
+            outcome.notes.append(
+                f"no JEOD rows for {scenario.id}"
+                + (f" (no {f.name} in {jeod_dir})" if f is not None else " (JEOD has none)")
+            )
         pairs += [(a, p) for p in peers for a in ("reference", "reference-parity")]
         for a, b in pairs:
             if b in peers:
@@ -254,6 +262,8 @@ def suite_main(out_dir: str, scenarios: list[str] | None, jeod_dir: str | None) 
     print(format_checks(outcome.checks))
     for sid, why in outcome.skipped:
         print(f"NOT RUN: {sid}: {why}")
+    for note in outcome.notes:
+        print(f"NOTE: {note}")
     print(f"report: {Path(out_dir) / 'report.html'}")
     n_pass = sum(r.passed for r in outcome.results)
     n_peer_inc = sum(1 for k in outcome.peer_results if outcome.results[k].status == "INCOMPLETE")
