@@ -1,7 +1,8 @@
 """The `dyncomp` command line.
 
 Exit codes: 0 success (all criteria pass), 1 a criterion failed or a comparison is incomplete,
-2 bad input or usage.
+2 bad input or usage, or a file that cannot be read or written (the message names the path),
+3 the engine failed on a valid scenario (e.g. the integration failed: a defect to report).
 """
 
 from __future__ import annotations
@@ -13,7 +14,21 @@ from pathlib import Path
 
 from dyncomp import DyncompInputError, __version__
 
-EXIT_OK, EXIT_FAIL, EXIT_INPUT = 0, 1, 2
+EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_ENGINE = 0, 1, 2, 3
+
+
+def os_error_line(exc: OSError, target: str | None = None) -> str:
+    """One line for a failed file operation: the path at fault, the reason, the target."""
+    path = exc.filename if exc.filename is not None else target
+    reason = exc.strerror or str(exc)
+    if isinstance(exc, (FileExistsError, NotADirectoryError)):
+        reason += " (a part of the path is a regular file, not a folder)"
+    line = f"{path}: {reason}" if path is not None else reason
+    if exc.filename2 is not None:
+        line += f" (-> {exc.filename2})"
+    if target is not None and str(target) != str(path):
+        line += f" (while writing {target})"
+    return line
 
 
 def _cmd_list(args: argparse.Namespace) -> int:
@@ -160,10 +175,19 @@ def main(argv: list[str] | None = None) -> int:
         args = parser.parse_args(argv)
     except SystemExit as exc:
         return EXIT_INPUT if exc.code not in (0, None) else EXIT_OK
+    from dyncomp.federates import DyncompRunError
+
     try:
         return int(args.func(args))
     except DyncompInputError as exc:
         print(f"dyncomp {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_INPUT
+    except DyncompRunError as exc:
+        print(f"dyncomp {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_ENGINE
+    except OSError as exc:
+        line = os_error_line(exc, getattr(args, "out", None))
+        print(f"dyncomp {args.command}: error: {line}", file=sys.stderr)
         return EXIT_INPUT
 
 

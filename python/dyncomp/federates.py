@@ -26,6 +26,26 @@ class ModelNotAvailableError(DyncompInputError):
     """The scenario needs a model that this build of the federate does not have."""
 
 
+class DyncompRunError(RuntimeError):
+    """The engine failed on a valid configuration (e.g. the integration failed: step size
+    underflow, non-finite state). Not the user's input: the CLI exits 3."""
+
+
+#: text of the engine's (dyncomp_sim::SimError::Integration) message for a failed integration;
+#: every other engine error is bad configuration or data (invalid setting, model not built,
+#: data file)
+_RUN_FAILURE_MARK = ": integration failed at t = "
+
+
+def engine_error(exc: Exception) -> DyncompInputError | DyncompRunError:
+    """The Python error for an error of ``dyncomp._core``: a failed integration is a
+    :class:`DyncompRunError`, anything else a :class:`DyncompInputError`."""
+    msg = str(exc)
+    if _RUN_FAILURE_MARK in msg:
+        return DyncompRunError(f"engine failure: {msg}")
+    return DyncompInputError(msg)
+
+
 @dataclass(frozen=True)
 class FederateInfo:
     name: str
@@ -86,7 +106,7 @@ def run_reference(scenario: Scenario, mode: str, gravity_field: str | None = Non
     try:
         out = _core.run_scenario(json.dumps(cfg))
     except _core.DyncompError as exc:
-        raise DyncompInputError(str(exc)) from exc
+        raise engine_error(exc) from exc
     wall = time.perf_counter() - t0
     columns = {k: np.asarray(v, dtype=float) for k, v in out["columns"].items()}
     meta = _base_meta(scenario, cfg, f"dyncomp-{mode}")
