@@ -182,6 +182,15 @@ def test_bad_metadata(tmp_path: Path):
         read_log(p)
 
 
+def _raw_parquet_error(path: Path, table: pa.Table) -> str:
+    """Write ``table`` behind write_log's back (valid metadata) and return read_log's error."""
+    pq.write_table(table.replace_schema_metadata({b"dyncomp": json.dumps(_meta()).encode()}), path)
+    with pytest.raises(DyncompInputError) as ei:
+        read_log(path)
+    print(ei.value)
+    return str(ei.value)
+
+
 def test_bad_parquet(tmp_path: Path, capsys):
     good = tmp_path / "good.parquet"
     write_log(_log(), good)
@@ -192,22 +201,22 @@ def test_bad_parquet(tmp_path: Path, capsys):
         read_log(cut)
     assert main_compare([str(good), str(cut)]) == 2
     assert "cut.parquet" in capsys.readouterr().err
-    # NaN inside a Parquet file, written behind write_log's back
+    # NaN inside a Parquet file
     t = pa.table({"t_s": [0.0, 60.0, 120.0], "rho_kgpm3": [1e-12, float("nan"), 1e-12]})
-    t = t.replace_schema_metadata({b"dyncomp": json.dumps(_meta()).encode()})
-    nanp = tmp_path / "nan.parquet"
-    pq.write_table(t, nanp)
-    with pytest.raises(DyncompInputError) as ei:
-        read_log(nanp)
-    print(ei.value)
-    assert "row 2" in str(ei.value) and "rho_kgpm3" in str(ei.value)
-    # string column
+    msg = _raw_parquet_error(tmp_path / "nan.parquet", t)
+    assert "row 2" in msg and "rho_kgpm3" in msg
+    # string column: the column and its type are named (no row: every row of it is wrong)
     t = pa.table({"t_s": [0.0, 60.0], "rho_kgpm3": ["a", "b"]})
-    t = t.replace_schema_metadata({b"dyncomp": json.dumps(_meta()).encode()})
-    sp = tmp_path / "str.parquet"
-    pq.write_table(t, sp)
-    with pytest.raises(DyncompInputError, match=r"str\.parquet.*row 1, column 'rho_kgpm3'"):
-        read_log(sp)
+    msg = _raw_parquet_error(tmp_path / "str.parquet", t)
+    assert "str.parquet" in msg and "column 'rho_kgpm3': type string" in msg
+    assert "row 1" not in msg
+    # a duplicated column name is named as such, not "truncated or garbled"
+    t = pa.Table.from_arrays(
+        [pa.array([0.0, 60.0]), pa.array([1e-12, 1e-12]), pa.array([1e-12, 2e-12])],
+        names=["t_s", "rho_kgpm3", "rho_kgpm3"],
+    )
+    msg = _raw_parquet_error(tmp_path / "dup.parquet", t)
+    assert "duplicate column 'rho_kgpm3'" in msg and "truncated or garbled" not in msg
     # no metadata
     t = pa.table({"t_s": [0.0, 60.0]})
     nm = tmp_path / "nometa.parquet"

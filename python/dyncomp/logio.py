@@ -12,11 +12,10 @@ The schema (column names, groups, units, frames) is data: :data:`SCHEMA_GROUPS` 
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 import math
-import os
 import re
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -24,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from dyncomp import DyncompInputError
+from dyncomp.catalogue.io import atomic_path, write_bytes_atomic, write_text_atomic
 
 SCHEMA_VERSION = 1
 
@@ -244,10 +244,42 @@ def check_column_name(name: str, path: str | Path = "<log>") -> None:
     )
 
 
+def _non_finite(value: Any, where: str) -> str | None:
+    """Dotted key path of the first non-finite number (NaN, inf) inside ``value``."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return where
+    if isinstance(value, dict):
+        for k, v in value.items():
+            hit = _non_finite(v, f"{where}.{k}" if where else str(k))
+            if hit is not None:
+                return hit
+    if isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            hit = _non_finite(v, f"{where}[{i}]")
+            if hit is not None:
+                return hit
+    return None
+
+
+def _lookup(meta: dict, dotted: str) -> Any:
+    v: Any = meta
+    for part in re.split(r"\.|(?=\[)", dotted):
+        v = v[int(part[1:-1])] if part.startswith("[") else v[part]
+    return v
+
+
 def validate_meta(meta: Any, path: str | Path = "<log>") -> None:
-    """Check the metadata keys, their types and the euler sequences / constants objects."""
+    """Check the metadata keys, their types, that every number in it is finite, and the euler
+    sequences / constants objects."""
     if not isinstance(meta, dict):
         raise _err(path, "metadata: expected a JSON object")
+    bad = _non_finite(meta, "")
+    if bad is not None:
+        raise _err(
+            path,
+            f"metadata key {bad!r}: value {_lookup(meta, bad)!r} is not a finite number "
+            "(NaN/inf not allowed in the metadata)",
+        )
     missing = [k for k in REQUIRED_META if k not in meta]
     if missing:
         raise _err(path, f"metadata: missing required key(s) {', '.join(missing)}")
@@ -306,6 +338,13 @@ def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>")
         raise _err(path, f"column 't_s': missing (time column required){hint}")
     for name in columns:
         check_column_name(name, path)
+    for name, arr in columns.items():
+        if np.ndim(arr) != 1:
+            raise _err(
+                path,
+                f"column {name!r}: a {np.ndim(arr)}-d array of shape {np.shape(arr)}; a column "
+                "must be a 1-d array with one value per row",
+            )
     t = columns["t_s"]
     n = len(t)
     if n == 0:
@@ -363,36 +402,12 @@ def sidecar_path(csv_path: str | Path) -> Path:
     return p.with_name(p.stem + ".meta.json")
 
 
-def _umask() -> int:
-    old = os.umask(0o022)
-    os.umask(old)
-    return old
+#: atomic writes of whole files (one implementation: dyncomp.catalogue.io)
+atomic_write_bytes = write_bytes_atomic
+atomic_write_text = write_text_atomic
 
-
-def _tmp_in(folder: Path, suffix: str) -> Path:
-    """A fresh temporary file in ``folder`` (same file system: os.replace is atomic), with the
-    permissions a normal open() would give. Missing parent folders are created."""
-    folder.mkdir(parents=True, exist_ok=True)
-    fd, name = tempfile.mkstemp(prefix=".dyncomp-", suffix=suffix, dir=folder)
-    os.close(fd)
-    os.chmod(name, 0o666 & ~_umask())
-    return Path(name)
-
-
-def atomic_write_bytes(path: str | Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` via a temporary file in the same folder and os.replace."""
-    path = Path(path)
-    tmp = _tmp_in(path.parent, path.suffix)
-    try:
-        tmp.write_bytes(data)
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-
-
-def atomic_write_text(path: str | Path, text: str) -> None:
-    atomic_write_bytes(path, text.encode("utf-8"))
+#: key of the CSV sidecar holding the SHA-256 of the CSV it describes (not log metadata)
+SIDECAR_HASH_KEY = "csv_sha256"
 
 
 def _ordered(columns: dict[str, np.ndarray]) -> list[str]:
@@ -406,37 +421,28 @@ def write_log(log: FederateLog, path: str | Path) -> None:
     validate_log(log, path)
     names = _ordered(log.columns)
     suffix = path.suffix.lower()
-    meta_json = json.dumps(log.meta, indent=1, sort_keys=True)
+    meta_json = json.dumps(log.meta, indent=1, sort_keys=True, allow_nan=False)
     if suffix == ".parquet":
         import pyarrow as pa
         import pyarrow.parquet as pq
 
         table = pa.table({n: np.asarray(log.columns[n], dtype=np.float64) for n in names})
         table = table.replace_schema_metadata({b"dyncomp": meta_json.encode("utf-8")})
-        tmp = _tmp_in(path.parent, ".parquet")
-        try:
+        with atomic_path(path) as tmp:
             pq.write_table(table, tmp)
-            os.replace(tmp, path)
-        except BaseException:
-            tmp.unlink(missing_ok=True)
-            raise
     elif suffix == ".csv":
+        # the pair is written CSV first, sidecar last; the sidecar names the CSV's SHA-256, so
+        # a CSV replaced without its sidecar (or an interrupted write) is refused on reading
         cols = [np.asarray(log.columns[n], dtype=np.float64) for n in names]
         lines = [",".join(names)]
         for row in zip(*cols, strict=True):
             lines.append(",".join(repr(float(v)) for v in row))
-        side = sidecar_path(path)
-        tmp_csv = _tmp_in(path.parent, ".csv")
-        tmp_meta = _tmp_in(path.parent, ".json")
-        try:
-            tmp_csv.write_text("\n".join(lines) + "\n", encoding="utf-8")
-            tmp_meta.write_text(meta_json + "\n", encoding="utf-8")
-            os.replace(tmp_meta, side)
-            os.replace(tmp_csv, path)
-        except BaseException:
-            tmp_csv.unlink(missing_ok=True)
-            tmp_meta.unlink(missing_ok=True)
-            raise
+        data = ("\n".join(lines) + "\n").encode("utf-8")
+        side_doc = dict(log.meta)
+        side_doc[SIDECAR_HASH_KEY] = hashlib.sha256(data).hexdigest()
+        side_json = json.dumps(side_doc, indent=1, sort_keys=True, allow_nan=False) + "\n"
+        write_bytes_atomic(path, data)
+        write_text_atomic(sidecar_path(path), side_json)
     else:
         raise _err(path, f"unknown log format {path.suffix!r}: use .parquet or .csv")
 
@@ -453,6 +459,17 @@ def _read_parquet(path: Path) -> tuple[dict[str, np.ndarray], Any]:
     try:
         table = pq.read_table(path)
     except (pa.ArrowException, OSError) as e:
+        try:
+            names = pq.ParquetFile(path).schema_arrow.names
+        except (pa.ArrowException, OSError):
+            names = []
+        dup = sorted({n for n in names if names.count(n) > 1})
+        if dup:
+            raise _err(
+                path,
+                f"duplicate column {dup[0]!r} (it appears {names.count(dup[0])} times; "
+                "every column name must be unique)",
+            ) from None
         raise _err(path, f"not a readable Parquet file (truncated or garbled?): {e}") from None
     raw = (table.schema.metadata or {}).get(b"dyncomp")
     if raw is None:
@@ -466,7 +483,10 @@ def _read_parquet(path: Path) -> tuple[dict[str, np.ndarray], Any]:
         col = table.column(name)
         if not (pa.types.is_floating(col.type) or pa.types.is_integer(col.type)):
             check_column_name(name, path)
-            raise _err(path, f"row 1, column {name!r}: type {col.type} is not numeric")
+            raise _err(
+                path,
+                f"column {name!r}: type {col.type} is not numeric (store float64 values)",
+            )
         if col.null_count:
             arr = col.to_numpy(zero_copy_only=False)
             i = int(np.flatnonzero(col.is_null().to_numpy(zero_copy_only=False))[0])
@@ -484,8 +504,21 @@ def _read_csv(path: Path) -> tuple[dict[str, np.ndarray], Any]:
         meta = json.loads(side.read_text(encoding="utf-8"))
     except (UnicodeDecodeError, json.JSONDecodeError) as e:
         raise _err(side, f"not valid JSON ({e})") from None
+    raw = path.read_bytes()
+    if isinstance(meta, dict) and SIDECAR_HASH_KEY in meta:
+        # written by write_log: the sidecar must describe this very CSV (optional for
+        # hand-made pairs)
+        want = meta.pop(SIDECAR_HASH_KEY)
+        got = hashlib.sha256(raw).hexdigest()
+        if want != got:
+            raise _err(
+                path,
+                f"the CSV's SHA-256 is {got} but its sidecar {side} was written for a CSV "
+                f"with SHA-256 {want}: the pair is inconsistent (one file replaced without "
+                "the other, or an interrupted write); write both again",
+            )
     try:
-        text = path.read_text(encoding="utf-8")
+        text = raw.decode("utf-8")
     except UnicodeDecodeError as e:
         raise _err(path, f"not UTF-8 text (garbled or binary file?): {e}") from None
     if "\x00" in text:
@@ -521,6 +554,8 @@ def _read_csv(path: Path) -> tuple[dict[str, np.ndarray], Any]:
         for j, cell in enumerate(row):
             s = cell.strip()
             try:
+                if "_" in s:  # float() reads "1_0" as 10.0: not a CSV number
+                    raise ValueError(s)
                 v = float(s)
             except ValueError:
                 raise _err(

@@ -1,38 +1,82 @@
-"""Small file helpers of the catalogue."""
+"""The one atomic-file-write helper of dyncomp (catalogue, logs, reports).
+
+A file is written to a temporary file in the target's folder (same file system), flushed and
+fsynced, then renamed over the target with ``os.replace``: a reader sees the old file or the
+new one, never a partial one. The new file gets the target's old mode when it existed, else
+the mode a plain ``open()`` would give (0o666 minus the process umask, read without changing
+it). Missing parent folders are created.
+"""
 
 from __future__ import annotations
 
 import os
 import tempfile
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 
-def write_text_atomic(path: str | os.PathLike[str], text: str) -> Path:
-    """Write ``text`` (UTF-8) to ``path`` atomically: a temporary file in the same folder,
-    flushed and fsynced, then renamed over the target. Readers never see a partial file.
-    Returns the resolved path."""
+def _current_umask() -> int:
+    """The process umask without flipping it (Linux: /proc/self/status); 0o022 if unknown."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as fh:
+            for line in fh:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
+    return 0o022
+
+
+def _fsync_file(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+@contextmanager
+def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
+    """Yield a temporary path beside ``path``; when the block succeeds the temporary file is
+    fsynced, given its final mode and renamed over ``path``; on error it is removed.
+
+    For writers that need a file name (e.g. ``pyarrow.parquet.write_table``)."""
     target = Path(path)
     folder = target.parent if str(target.parent) else Path(".")
     folder.mkdir(parents=True, exist_ok=True)
     fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+    os.close(fd)
+    tmp = Path(tmp_name)
     try:
-        # mkstemp creates 0600: give the file the mode it had, or the umask default
+        yield tmp
         try:
             mode = target.stat().st_mode & 0o7777
         except FileNotFoundError:
-            umask = os.umask(0)
-            os.umask(umask)
-            mode = 0o666 & ~umask
-        os.chmod(tmp_name, mode)
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp_name, target)
+            mode = 0o666 & ~_current_umask()
+        os.chmod(tmp, mode)
+        _fsync_file(tmp)
+        os.replace(tmp, target)
     except BaseException:
-        try:
-            os.unlink(tmp_name)
-        except FileNotFoundError:
-            pass
+        tmp.unlink(missing_ok=True)
         raise
-    return target.resolve()
+
+
+def write_bytes_atomic(path: str | os.PathLike[str], data: bytes) -> Path:
+    """Write ``data`` to ``path`` atomically (see the module docstring); returns the path."""
+    return _write_with(path, lambda tmp: tmp.write_bytes(data))
+
+
+def write_text_atomic(path: str | os.PathLike[str], text: str) -> Path:
+    """Write ``text`` (UTF-8, ``\\n`` line ends) to ``path`` atomically; returns the resolved
+    path."""
+    return _write_with(path, lambda tmp: tmp.write_bytes(text.encode("utf-8"))).resolve()
+
+
+def _write_with(path: str | os.PathLike[str], writer: Callable[[Path], object]) -> Path:
+    with atomic_path(path) as tmp:
+        writer(tmp)
+    return Path(path)
+
+
+__all__ = ["atomic_path", "write_bytes_atomic", "write_text_atomic"]
