@@ -37,7 +37,9 @@ def main_import(argv: list[str]) -> int:
         print(f"dyncomp import: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:
-        print(f"dyncomp import: error: {e}", file=sys.stderr)
+        from dyncomp.cli import os_error_line
+
+        print(f"dyncomp import: error: {os_error_line(e, args.out)}", file=sys.stderr)
         return 2
     print(f"wrote {args.out}: {len(log)} rows, {len(log.columns)} columns")
     return 0

@@ -10,7 +10,10 @@ Three kinds (shared/reference/jeod/COLUMNS.md):
   ``eq_equi`` is in seconds of time and becomes radians (x 2π / 86400).
 * ``aero`` (``*_log_aero.csv``): drag force/torque (structural frame) and density.
 
-Every conversion is recorded in ``meta["import"]["conversions"]``.
+Every conversion is recorded in ``meta["import"]["conversions"]``. A file that keeps only
+windows of rows of the full log (the shared reference files: ~41 of 481 rows in five windows,
+first and last rows of the run included) is marked ``meta["import"]["sampling"]``; the
+comparison then accepts that the common rows do not cover every log time of the run.
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from dyncomp import DyncompInputError
+from dyncomp.compare.align import common_time_indices
 from dyncomp.logio import SCHEMA_VERSION, FederateLog, mat_columns, validate_log, vec_columns
 
 JEOD_FEDERATE = "jeod"
@@ -90,32 +94,89 @@ _DERIV_GROUPS = {
 
 
 def _read_trick_csv(path: Path) -> tuple[list[str], np.ndarray]:
+    """Header names (units in braces dropped) and the data; blank lines are skipped, and every
+    message names the file's own line number."""
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise DyncompInputError(f"{path}: file not found") from None
     except UnicodeDecodeError as e:
         raise DyncompInputError(f"{path}: not UTF-8 text ({e})") from None
-    rows = [r for r in csv.reader(text.splitlines()) if any(c.strip() for c in r)]
-    if not rows:
+    numbered = [
+        (line_no, row)
+        for line_no, row in enumerate(csv.reader(text.splitlines()), start=1)
+        if any(c.strip() for c in row)
+    ]
+    if not numbered:
         raise DyncompInputError(f"{path}: empty file")
+    head_line, head_row = numbered[0]
     # Trick headers may carry units in braces: "name {unit}"; keep the name only
-    header = [h.strip().split(" {")[0].strip() for h in rows[0]]
-    data = np.empty((len(rows) - 1, len(header)))
-    for i, row in enumerate(rows[1:]):
+    header = [h.strip().split(" {")[0].strip() for h in head_row]
+    first: dict[str, int] = {}
+    for j, h in enumerate(header):
+        if h in first:
+            raise DyncompInputError(
+                f"{path}: header (line {head_line}): column {h!r} appears twice (columns "
+                f"{first[h] + 1} and {j + 1}); every column name must be unique"
+            )
+        first[h] = j
+    data = np.empty((len(numbered) - 1, len(header)))
+    for i, (line_no, row) in enumerate(numbered[1:]):
+        where = f"line {line_no} (data row {i + 1})"
         if len(row) != len(header):
             raise DyncompInputError(
-                f"{path}: row {i + 1}, column {header[min(len(row), len(header) - 1)]!r}: "
+                f"{path}: {where}, column {header[min(len(row), len(header) - 1)]!r}: "
                 f"{len(row)} cells, expected {len(header)} (truncated line?)"
             )
         for j, c in enumerate(row):
             try:
+                if "_" in c:  # float() reads "1_0" as 10.0
+                    raise ValueError(c)
                 data[i, j] = float(c)
             except ValueError:
                 raise DyncompInputError(
-                    f"{path}: row {i + 1}, column {header[j]!r}: {c!r} is not a number"
+                    f"{path}: {where}, column {header[j]!r}: {c!r} is not a number"
                 ) from None
     return header, data
+
+
+def _check_scenario(scenario: str, path: Path) -> dict:
+    """The catalogue's logging settings of ``scenario``; unknown ids are refused."""
+    from dyncomp.catalogue import list_scenarios, load_scenario
+
+    known = [info.id for info in list_scenarios()]
+    if scenario not in known:
+        hint = next((k for k in known if k.upper() == scenario.strip().upper()), None)
+        raise DyncompInputError(
+            f"{path}: scenario {scenario!r} is not in the catalogue"
+            + (f" (did you mean {hint!r}?)" if hint else "")
+            + f"; known ids: {', '.join(known)}"
+        )
+    return dict(load_scenario(scenario).settings["logging"])
+
+
+def _sampling(t: np.ndarray, logging: dict) -> dict | None:
+    """Describe a log that keeps windows of the rows of the full log of the run: every row on
+    the run's log grid, the first and last rows of the run present, rows missing in between.
+    None for a complete log and for one that does not reach the end of the run (truncated:
+    that one the comparison must report as incomplete)."""
+    duration, step = float(logging["duration_s"]), float(logging["log_interval_s"])
+    n_full = round(duration / step) + 1
+    k = t / step
+    on_grid = bool(np.all(np.abs(k - np.round(k)) <= 1e-9 * np.maximum(1.0, np.abs(k))))
+    if not on_grid or len(t) >= n_full or abs(t[0]) > 1e-9 or abs(t[-1] - duration) > 1e-9:
+        return None
+    breaks = np.flatnonzero(np.diff(t) > 1.5 * step)
+    starts = np.concatenate([[0], breaks + 1])
+    ends = np.concatenate([breaks, [len(t) - 1]])
+    windows = [[float(t[a]), float(t[b])] for a, b in zip(starts, ends, strict=True)]
+    return {
+        "description": f"windows of the full {step:g}-s log",
+        "rows": len(t),
+        "rows_full": int(n_full),
+        "log_interval_s": step,
+        "windows_s": windows,
+    }
 
 
 def detect_kind(header: list[str], path: str | Path = "<file>") -> str:
@@ -180,6 +241,7 @@ def import_jeod_csv(path: str | Path, scenario: str, kind: str | None = None) ->
     path = Path(path)
     if not scenario or not isinstance(scenario, str):
         raise DyncompInputError(f"{path}: a scenario id is required (e.g. RUN_3B)")
+    logging = _check_scenario(scenario, path)
     header, data = _read_trick_csv(path)
     detected = detect_kind(header, path)
     if kind is not None and kind != detected:
@@ -254,22 +316,17 @@ def import_jeod_csv(path: str | Path, scenario: str, kind: str | None = None) ->
         conv.append("P, N, R: JEOD stores them transposed -> transposed back to conventional")
         conv.append("Tpfix -> T_j2000_to_ecef unchanged (already conventional, J2000 -> ECEF)")
         conv.append("nut_lon -> dpsi_rad, nut_obl -> deps_rad, theta_gast -> gast_rad")
+    sampling = _sampling(cols["t_s"], logging)
+    if sampling is not None:
+        meta["import"]["sampling"] = sampling
+        conv.append(
+            f"sampled file: {sampling['rows']} of the {sampling['rows_full']} rows of the full "
+            f"log, {sampling['description']} "
+            + ", ".join(f"{a:g}-{b:g} s" for a, b in sampling["windows_s"])
+        )
     log = FederateLog(columns=cols, meta=meta, source=str(path))
     validate_log(log, path)
     return log
-
-
-def _same_times(ta: np.ndarray, tb: np.ndarray, tol: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
-    """Index pairs (ia, ib) of times equal within ``tol``."""
-    j = np.searchsorted(tb, ta)
-    ia, ib = [], []
-    for i, k in enumerate(j):
-        for kk in (k - 1, k):
-            if 0 <= kk < len(tb) and abs(tb[kk] - ta[i]) <= tol:
-                ia.append(i)
-                ib.append(kk)
-                break
-    return np.array(ia, dtype=int), np.array(ib, dtype=int)
 
 
 def merge_logs(a: FederateLog, b: FederateLog, rtol: float = 1e-12) -> FederateLog:
@@ -283,7 +340,7 @@ def merge_logs(a: FederateLog, b: FederateLog, rtol: float = 1e-12) -> FederateL
         raise DyncompInputError(
             f"{a.source} / {b.source}: cannot merge logs of different scenarios ({sa} vs {sb})"
         )
-    ia, ib = _same_times(a.t, b.t)
+    ia, ib = common_time_indices(a.t, b.t)
     if ia.size == 0:
         raise DyncompInputError(f"{a.source} / {b.source}: no common times to merge on")
     cols = {n: v[ia].copy() for n, v in a.columns.items()}
@@ -325,6 +382,13 @@ def merge_logs(a: FederateLog, b: FederateLog, rtol: float = 1e-12) -> FederateL
             ),
         },
     }
+    sampled = [p["sampling"] for p in imports if p.get("sampling")]
+    if sampled:
+        step = float(sampled[0]["log_interval_s"])
+        duration = step * (int(sampled[0]["rows_full"]) - 1)
+        merged = _sampling(cols["t_s"], {"duration_s": duration, "log_interval_s": step})
+        if merged is not None:
+            meta["import"]["sampling"] = merged
     log = FederateLog(columns=cols, meta=meta, source=f"{a.source}+{b.source}")
     validate_log(log, log.source)
     return log
