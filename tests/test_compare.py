@@ -189,9 +189,16 @@ def test_auto_needs_same_scenario(tmp_path: Path, capsys):
     write_log(b, pb)
     assert main_compare([str(pa_), str(pb)]) == 2
     assert "RUN_3B" in capsys.readouterr().err
+    # five rows (0-240 s) do not cover the 28,800-s run: not comparable, never a pass
     res = compare_logs(a, b, "TC3")
-    assert res.criteria_set == "TC3" and res.passed
+    by = {r.id: r for r in res.results}
+    print(f"5-row logs under TC3: {res.status}; pos_j2000: {by['pos_j2000'].reason}")
+    assert res.criteria_set == "TC3" and res.status == "INCOMPLETE" and not res.passed
+    assert by["pos_j2000"].status == NOT_COMPARABLE
+    assert by["pos_j2000"].reason == "common rows cover 0-240 s of 0-28800 s"
     assert any("different scenarios" in n for n in res.notes)
+    full = compare_logs(kepler_log(GRID), kepler_log(GRID, scenario="RUN_3B"), "TC3")
+    assert full.passed, full.summary_line()
     with pytest.raises(DyncompInputError, match="unknown criteria set"):
         compare_logs(a, a, "TC99")
     assert main_compare([str(pa_), str(pa_), "--criteria", "TC99"]) == 2
@@ -370,20 +377,20 @@ def test_unset_t0_cells_are_excluded():
 
 
 def test_attitude_from_logged_euler_and_consistency_note():
-    a = kepler_log(GRID[:20], scenario="RUN_8A", rnp=False)
+    a = kepler_log(GRID, scenario="RUN_8A", rnp=False)
     q = np.column_stack([a.columns.pop(f"q_j2000_body_{c}") for c in "sxyz"])
     from dyncomp.compare.rotations import mat_to_euler, quat_to_mat
 
     eul = mat_to_euler(quat_to_mat(q), "roll_pitch_yaw")
     for k in range(3):
         a.columns[f"euler_j2000_{k + 1}_rad"] = eul[:, k]
-    b = kepler_log(GRID[:20], scenario="RUN_8A", rnp=False)
+    b = kepler_log(GRID, scenario="RUN_8A", rnp=False)
     res = compare_logs(a, b)
     by = {r.id: r for r in res.results}
     print(f"Euler-only log vs quaternion log: {by['attitude_j2000_rpy'].value:.2e} deg")
     assert res.passed and by["attitude_j2000_rpy"].value < 1e-12
     # a log whose quaternion and matrix disagree gets a note
-    c = kepler_log(GRID[:20], scenario="RUN_8A", rnp=False)
+    c = kepler_log(GRID, scenario="RUN_8A", rnp=False)
     T = quat_to_mat(q)
     for i in range(3):
         for j in range(3):

@@ -41,6 +41,11 @@ def main_compare(argv: list[str]) -> int:
     except DyncompInputError as e:
         print(f"dyncomp compare: error: {e}", file=sys.stderr)
         return 2
+    except OSError as e:
+        from dyncomp.cli import os_error_line
+
+        print(f"dyncomp compare: error: {os_error_line(e)}", file=sys.stderr)
+        return 2
     print(format_table([result]))
     try:
         if args.json:
@@ -50,7 +55,9 @@ def main_compare(argv: list[str]) -> int:
         if args.html:
             write_html([result], args.html, title=f"dyncomp compare {result.scenario}")
     except OSError as e:
-        print(f"dyncomp compare: error writing report: {e}", file=sys.stderr)
+        from dyncomp.cli import os_error_line
+
+        print(f"dyncomp compare: error writing report: {os_error_line(e)}", file=sys.stderr)
         return 2
     return result.exit_code()
 

@@ -9,12 +9,24 @@ Verdict rules (docs/comparison.md):
 * "info" criteria (the paper's "also compare" items) are reported (status INFO, or
   NOT_COMPARABLE with the reason) and never affect the verdict;
 * status: FAIL if any pass criterion fails, else INCOMPLETE if any is not comparable, else
-  PASS. ``exit_code()``: 0 for PASS, 1 otherwise.
+  PASS. ``exit_code()``: 0 for PASS, 1 otherwise;
+* coverage: the maximum is over all common log times of the run (CRITERIA.md: every 60 s from
+  0 to 28,800 s). When the common rows do not span the scenario's run (catalogue duration and
+  log interval: first row within one log interval of 0, last within one of the end, no gap
+  over 1.5 log intervals) every time-series criterion is NOT_COMPARABLE ("common rows cover
+  0-120 s of 0-28800 s"). A log whose importer declares it sampled
+  (``meta.import.sampling``: windows of the full log) is exempt from the gap rule, noted
+  "peer log sampled: N of M rows", but every one of its rows must then be a common row;
+* time references: logs with different ``epoch_utc``, ``tai_minus_utc_s`` or
+  ``ut1_minus_utc_s`` (beyond 1e-9 s) are not comparable: every criterion is NOT_COMPARABLE
+  with the differences as the reason (the result is INCOMPLETE, exit 1).
 """
 
 from __future__ import annotations
 
+import datetime as _dt
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -40,6 +52,12 @@ from dyncomp.logio import FederateLog
 
 #: a log whose quaternion and matrix disagree by more than this gets a note [rad]
 ATTITUDE_CONSISTENCY_RAD = 1e-9
+
+#: two logs' epochs and time offsets must agree to this to be comparable [s]
+TIME_REFERENCE_TOL_S = 1e-9
+
+#: times closer than this are the same log time [s] (as the alignment's)
+_T_TOL_S = 1e-9
 
 PASS, FAIL, NOT_COMPARABLE, INFO = "PASS", "FAIL", "NOT_COMPARABLE", "INFO"
 
@@ -243,6 +261,90 @@ def _resolve(a: FederateLog, b: FederateLog, criteria: str) -> tuple[CriteriaSet
     return cs, sc, notes
 
 
+_EPOCH = re.compile(r"^(\d{4}-\d{2}-\d{2}T\d{2}:\d{2}:\d{2})(\.\d+)?Z$")
+
+
+def _epoch_seconds(text: Any) -> float | None:
+    """Seconds of an ISO 8601 UTC epoch since 2000-01-01T00:00:00 (UTC calendar, no leap
+    seconds: only differences between two epochs are used); None when unreadable."""
+    m = _EPOCH.match(text) if isinstance(text, str) else None
+    if m is None:
+        return None
+    base = _dt.datetime.fromisoformat(m.group(1)) - _dt.datetime(2000, 1, 1)
+    return base.total_seconds() + (float(m.group(2)) if m.group(2) else 0.0)
+
+
+def time_reference_differences(ma: dict, mb: dict) -> list[str]:
+    """The time-reference keys (epoch_utc, tai_minus_utc_s, ut1_minus_utc_s) in which two
+    logs' metadata differ by more than TIME_REFERENCE_TOL_S, described; [] when they agree."""
+    out = []
+    ea, eb = ma.get("epoch_utc"), mb.get("epoch_utc")
+    sa, sb = _epoch_seconds(ea), _epoch_seconds(eb)
+    if ea != eb and (sa is None or sb is None or abs(sa - sb) > TIME_REFERENCE_TOL_S):
+        out.append(f"epoch_utc {ea} (A) vs {eb} (B)")
+    for key in ("tai_minus_utc_s", "ut1_minus_utc_s"):
+        va, vb = ma.get(key), mb.get(key)
+        if va is None and vb is None:
+            continue
+        if va is None or vb is None or abs(float(va) - float(vb)) > TIME_REFERENCE_TOL_S:
+            out.append(f"{key} {va!r} (A) vs {vb!r} (B)")
+    return out
+
+
+def _run_span(scenario: str) -> tuple[float, float] | None:
+    """(duration_s, log_interval_s) of a catalogue scenario; None when it is not in it."""
+    from dyncomp.catalogue import load_scenario, scenario_ids
+
+    if scenario not in scenario_ids():
+        return None
+    logging = load_scenario(scenario).settings["logging"]
+    return float(logging["duration_s"]), float(logging["log_interval_s"])
+
+
+def _declared_sampling(log: FederateLog) -> dict | None:
+    """The importer's declaration that a log keeps only windows of the full log."""
+    samp = (log.meta.get("import") or {}).get("sampling")
+    if not samp:
+        return None
+    return samp if isinstance(samp, dict) else {"description": str(samp)}
+
+
+def _coverage(
+    t: np.ndarray, a: FederateLog, b: FederateLog, scenario: str
+) -> tuple[str | None, list[str]]:
+    """Why the common times ``t`` do not cover the scenario's run (None if they do); notes."""
+    span = _run_span(scenario)
+    if span is None:
+        return None, [f"run span not checked: scenario {scenario} is not in the catalogue"]
+    duration, step = span
+    n_full = round(duration / step) + 1
+    notes = []
+    lo, hi = float(t[0]), float(t[-1])
+    if lo > step + _T_TOL_S or hi < duration - step - _T_TOL_S:
+        return f"common rows cover {lo:g}-{hi:g} s of 0-{duration:g} s", notes
+    sampled = [(w, log, s) for w, log in (("A", a), ("B", b)) if (s := _declared_sampling(log))]
+    for which, log, samp in sampled:
+        desc = samp.get("description", "sampled")
+        notes.append(
+            f"peer log sampled: {len(log)} of {n_full} rows ({which}, {log.label}: {desc})"
+        )
+        inside = int(np.sum((log.t >= -_T_TOL_S) & (log.t <= duration + _T_TOL_S)))
+        if t.size < inside:
+            return (
+                f"common rows cover {t.size} of the {inside} rows of the sampled log {which} "
+                f"({lo:g}-{hi:g} s of 0-{duration:g} s)"
+            ), notes
+    if not sampled and t.size > 1:
+        gaps = np.diff(t)
+        k = int(np.argmax(gaps))
+        if gaps[k] > 1.5 * step + _T_TOL_S:
+            return (
+                f"common rows cover {lo:g}-{hi:g} s of 0-{duration:g} s but miss "
+                f"{float(t[k]):g}-{float(t[k + 1]):g} s (log interval {step:g} s)"
+            ), notes
+    return None, notes
+
+
 def compare_logs(a: FederateLog, b: FederateLog, criteria: str = "AUTO") -> ComparisonResult:
     """Compare log A with log B under a criteria set ("AUTO", "TC2", ..., "FULL")."""
     cs, scenario, notes = _resolve(a, b, criteria)
@@ -270,6 +372,21 @@ def compare_logs(a: FederateLog, b: FederateLog, criteria: str = "AUTO") -> Comp
             notes.append("cells flagged unset at t = 0 (JEOD derivatives) excluded")
     for crit in cs.for_scenario(scenario):
         results.append(_evaluate(crit, ca, cb, a, b, info))
+    uncovered = None
+    if ca is not None and ca["t_s"].size:
+        uncovered, cov_notes = _coverage(ca["t_s"], a, b, scenario)
+        notes.extend(cov_notes)
+    if uncovered is not None:
+        notes.append(f"INCOMPLETE: {uncovered}")
+        for r in results:
+            if r.criterion.quantity not in META_METRICS and r.status != NOT_COMPARABLE:
+                r.status, r.reason = NOT_COMPARABLE, uncovered
+    time_refs = time_reference_differences(a.meta, b.meta)
+    if time_refs:
+        why = "time references differ: " + "; ".join(time_refs)
+        notes.append(f"NOT COMPARABLE: {why}")
+        for r in results:
+            r.status, r.reason = NOT_COMPARABLE, why
     return ComparisonResult(
         scenario=scenario,
         criteria_set=cs.id,
