@@ -4,6 +4,7 @@
 //! named columns (names and units of the interchange format, `docs/log_schema.md`).
 //! [`run_profiled`] is the same run with optional per-model timings in [`RunStats::profile`].
 
+mod cache;
 pub mod config;
 mod kernels;
 mod model;

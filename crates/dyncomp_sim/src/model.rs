@@ -185,6 +185,12 @@ pub struct Env {
     pub flattening_inv: f64,
     /// Optional per-model timings (off: no clock reads).
     pub prof: Profiler,
+    /// Last J2000 -> Earth-fixed matrix of a derivative evaluation, by simulation time: RK4's
+    /// stages 2 and 3 share a time, and its stage 4 is the next step's stage 1. Cleared by
+    /// [`Env::clear_time_caches`] whenever the parity model's slow part is refreshed.
+    pub t_ecef_cache: Cell<Option<(f64, Mat3)>>,
+    /// Last Sun and Moon positions, by simulation time (a pure function of time).
+    pub sun_moon_cache: Cell<Option<(f64, SunMoonPos)>>,
 }
 
 /// Geocentric Sun and Moon positions [m], J2000.
@@ -243,6 +249,37 @@ impl Env {
         }
         self.prof.stop(t0, Slot::EarthOrientation);
         eo
+    }
+
+    /// `orientation_deriv(t_s).t_j2000_to_ecef`, reused when asked again for the same time.
+    pub fn t_ecef_deriv(&self, t_s: f64) -> Mat3 {
+        if let Some((t, m)) = self.t_ecef_cache.get() {
+            if t == t_s {
+                return m;
+            }
+        }
+        let m = self.orientation_deriv(t_s).t_j2000_to_ecef;
+        self.t_ecef_cache.set(Some((t_s, m)));
+        m
+    }
+
+    /// Forget the time-keyed values (the Earth orientation model changed).
+    pub fn clear_time_caches(&self) {
+        self.t_ecef_cache.set(None);
+    }
+
+    /// [`Env::sun_moon`], reused when asked again for the same time.
+    pub fn sun_moon_deriv(&self, t_s: f64) -> Result<Option<SunMoonPos>, String> {
+        if let Some((t, sm)) = self.sun_moon_cache.get() {
+            if t == t_s {
+                return Ok(Some(sm));
+            }
+        }
+        let sm = self.sun_moon(t_s)?;
+        if let Some(sm) = sm {
+            self.sun_moon_cache.set(Some((t_s, sm)));
+        }
+        Ok(sm)
     }
 
     /// MET V2.0 at the vehicle: geodetic coordinates in the Earth-fixed frame of the current
@@ -347,7 +384,7 @@ impl Model {
         // the per-evaluation MET density use the same matrix).
         let t_ecef = match (&self.env.field, self.drag.map(|d| d.density)) {
             (Some(_), _) | (None, Some(DragDensity::MetEachEval)) => {
-                Some(self.env.orientation_deriv(t_s).t_j2000_to_ecef)
+                Some(self.env.t_ecef_deriv(t_s))
             }
             _ => None,
         };
@@ -361,7 +398,7 @@ impl Model {
         prof.stop(t0, Slot::Gravity);
         let mut a_3body = ZERO3;
         if self.env.mu_sun.is_some() || self.env.mu_moon.is_some() {
-            match self.env.sun_moon(t_s) {
+            match self.env.sun_moon_deriv(t_s) {
                 Ok(Some(sm)) => {
                     let t0 = prof.start();
                     let tb = if self.third_body_direct {

@@ -13,13 +13,13 @@ use dyncomp_dynamics::{
     dop853_integrate, quat_from_transform, quat_normalize, quat_to_transform, rk4_step,
     Dop853Settings,
 };
-use dyncomp_ephem::De405;
 use dyncomp_frames::{
     check_ellipsoid, euler_to_matrix, geodetic_from_ecef, lvlh_from_rv, matrix_to_euler,
     EulerSequence, NutationFit, ParityEarthOrientation,
 };
-use dyncomp_gravity::{GravityField, SphericalHarmonics};
+use dyncomp_gravity::SphericalHarmonics;
 use dyncomp_time::TimeModel;
+use std::cell::Cell;
 
 /// Column store of the log, in insertion order.
 #[derive(Default)]
@@ -258,7 +258,7 @@ fn build_env(cfg: &ScenarioConfig) -> Result<Env, SimError> {
     let field = match &cfg.gravity.field {
         None => None,
         Some(fc) => {
-            let gf = GravityField::from_gfc_file(&fc.path).map_err(|e| SimError::Data {
+            let gf = crate::cache::gravity_field(&fc.path).map_err(|e| SimError::Data {
                 path: fc.path.clone(),
                 reason: e.to_string(),
             })?;
@@ -278,7 +278,7 @@ fn build_env(cfg: &ScenarioConfig) -> Result<Env, SimError> {
     };
     let need_ephem = cfg.gravity.sun.enabled || cfg.gravity.moon.enabled;
     let ephem = match &cfg.ephemeris_dir {
-        Some(dir) => Some(De405::from_dir(dir).map_err(|e| SimError::Data {
+        Some(dir) => Some(crate::cache::de405(dir).map_err(|e| SimError::Data {
             path: dir.clone(),
             reason: e.to_string(),
         })?),
@@ -311,6 +311,8 @@ fn build_env(cfg: &ScenarioConfig) -> Result<Env, SimError> {
         r_eq_m: cfg.earth.r_eq_m,
         flattening_inv: cfg.earth.flattening_inv,
         prof: Profiler::default(),
+        t_ecef_cache: Cell::new(None),
+        sun_moon_cache: Cell::new(None),
     };
     if env.ephem.is_some() {
         for t in [0.0, cfg.duration_s] {
@@ -559,6 +561,7 @@ fn run_rk4(
             if let EarthMode::Parity(p) = &mut s.model.env.earth {
                 p.update_slow(s.model.env.time.jd_tt(t1));
             }
+            s.model.env.clear_time_caches();
         }
         if (n + 1) % per_log == 0 {
             let tl = (n + 1) as f64 * dt;
