@@ -17,6 +17,7 @@ import numpy as np
 
 from dyncomp import DyncompInputError, __version__
 from dyncomp.catalogue import Scenario, load_scenario
+from dyncomp.catalogue.scenario import TRANSLATIONAL_FORCE_MODELS
 from dyncomp.logio import FederateLog
 
 SCHEMA_VERSION = 1
@@ -138,8 +139,7 @@ def run_analytic(scenario: Scenario, gravity_field: str | None = None) -> Federa
 
     if gravity_field is not None:
         raise DyncompInputError("the analytic federate has no gravity field to override")
-    translational = {"spherical_harmonics", "third_body", "drag", "wrenches"}
-    needs = translational & set(scenario.required_models())
+    needs = set(TRANSLATIONAL_FORCE_MODELS) & set(scenario.required_models())
     if needs:
         raise DyncompInputError(
             f"the analytic (Keplerian) federate cannot run {scenario.id}: its translational "
