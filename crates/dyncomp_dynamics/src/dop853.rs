@@ -1,10 +1,14 @@
 //! Dormand-Prince 8(5,3) with step-size control and 7th-order dense output.
 //!
-//! Algorithm after Hairer, Norsett & Wanner, *Solving Ordinary Differential Equations I*,
-//! 2nd ed. (Springer 1993): the embedded pair and its error estimate (sec. II.10, "DOP853"),
-//! step-size control with safety factor 0.9 and step ratio limits [1/3, 6] (sec. II.4), the
-//! starting step heuristic (sec. II.4, "automatic selection of the initial step size") and the
-//! continuous extension of order 7 (sec. II.6). Coefficients: `src/dop853_tableau.rs`.
+//! The method is described in Hairer, Norsett & Wanner, *Solving Ordinary Differential
+//! Equations I*, 2nd ed. (Springer 1993): the explicit 12-stage order-8 Runge-Kutta formula of
+//! Dormand & Prince with its embedded order-5 and order-3 error estimates (sec. II.5, "an
+//! 8th order embedded method"; the combined error measure is stated with the numerical
+//! experiments of sec. II.10), step-size control by the standard controller
+//! h_new = h * clamp(0.9 * err^(-1/8), 1/6, 3) (sec. II.4, eqs. 4.12-4.13), the initial step
+//! size of sec. II.4 ("starting step size", steps a-f) and the continuous extension of order 7
+//! with three extra stages (sec. II.6, dense output). Coefficients and their independent
+//! checks: `src/dop853_tableau.rs`.
 //!
 //! Two levels of API:
 //! * [`dop853_integrate`]: integrate `t0 -> t_end`, calling `on_output` at every requested
@@ -14,20 +18,23 @@
 //!   `set_state`) for a caller that must stop at discontinuities (thrust on/off) or
 //!   modify the state between steps.
 
-use crate::dop853_tableau::{A, BHH, C, D, E5};
+use crate::dop853_tableau::{
+    DENSE_WEIGHTS, ERROR_WEIGHTS_ORDER5, NODES, STAGE_MATRIX, WEIGHTS_ORDER3,
+};
 use crate::{DynamicsError, OdeSystem};
 
-/// Unit roundoff used by the step-size underflow test (Hairer's `uround`).
-const UROUND: f64 = 2.3e-16;
-/// Safety factor of the step-size prediction.
-const SAFE: f64 = 0.9;
-/// Largest step decrease factor 1/FAC_MIN and largest increase FAC_MAX.
-const FAC_MIN: f64 = 0.333;
-const FAC_MAX: f64 = 6.0;
+/// Relative resolution of the time variable below which a step counts as underflowed
+/// (about the f64 machine epsilon, 2.2e-16).
+const TIME_RESOLUTION: f64 = 2.3e-16;
+/// Safety factor of the step-size prediction (HNW II.4, eq. 4.13).
+const STEP_SAFETY: f64 = 0.9;
+/// Bounds on the ratio new step / old step (HNW II.4: shrink at most 3x, grow at most 6x).
+const STEP_RATIO_MIN: f64 = 0.333;
+const STEP_RATIO_MAX: f64 = 6.0;
 
 /// Settings of the adaptive integrator.
 ///
-/// The error of a step is measured in the weighted RMS norm of Hairer (II.10): component `i`
+/// The error of a step is measured in a weighted RMS norm (HNW II.4, eq. 4.11): component `i`
 /// is scaled by `sk_i = atol_i + rtol * max(|y_old_i|, |y_new_i|)`, with
 /// `atol_i = atol_vec[i]` when given, otherwise `atol`. Use `atol_vec` when the state mixes
 /// units (metres, m/s, quaternion, rad/s).
@@ -151,8 +158,8 @@ pub struct Dop853<const N: usize> {
     h_old: f64,
     has_step: bool,
     dense_ready: bool,
-    rcont: [[f64; N]; 7],
-    facold: f64,
+    /// Coefficients of the dense-output polynomial of the last step (see `dense_at`).
+    interp: [[f64; N]; 7],
     last_rejected: bool,
     steps: u64,
     rejected: u64,
@@ -201,8 +208,7 @@ impl<const N: usize> Dop853<N> {
             h_old: 0.0,
             has_step: false,
             dense_ready: false,
-            rcont: [[0.0; N]; 7],
-            facold: 1e-4,
+            interp: [[0.0; N]; 7],
             last_rejected: false,
             steps: 0,
             rejected: 0,
@@ -231,43 +237,46 @@ impl<const N: usize> Dop853<N> {
         }
     }
 
-    /// Hairer's starting step (II.4): an explicit Euler probe estimates the second derivative.
+    /// Initial step size (HNW II.4, "starting step size"): a trial step from the ratio of
+    /// the scaled norms of y0 and f0, an explicit Euler probe for the size of y'', then the
+    /// step whose order-8 error term would be 0.01 in the scaled norm.
     fn initial_step<S: OdeSystem<N>>(&mut self, sys: &mut S) -> Result<f64, DynamicsError> {
         let (t0, y0, f0) = (self.t, self.y, self.fcur);
-        let mut dnf = 0.0;
-        let mut dny = 0.0;
-        let mut sk = [0.0; N];
-        for i in 0..N {
-            sk[i] = self.settings.atol_i(i) + self.settings.rtol * y0[i].abs();
-            if sk[i] == 0.0 {
-                sk[i] = f64::MIN_POSITIVE;
+        let scale: [f64; N] = std::array::from_fn(|i| {
+            let w = self.settings.atol_i(i) + self.settings.rtol * y0[i].abs();
+            if w == 0.0 {
+                f64::MIN_POSITIVE
+            } else {
+                w
             }
-            dnf += (f0[i] / sk[i]).powi(2);
-            dny += (y0[i] / sk[i]).powi(2);
-        }
-        let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+        });
+        let scaled_norm = |v: &[f64; N]| -> f64 {
+            v.iter()
+                .zip(scale.iter())
+                .map(|(x, w)| (x / w).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        };
+        // The norms are not divided by N here (as in the book's RMS): only their ratios
+        // and the order of magnitude of the result matter.
+        let (y0_size, f0_size) = (scaled_norm(&y0), scaled_norm(&f0));
+        let trial = if f0_size <= 1e-5 || y0_size <= 1e-5 {
             1e-6
         } else {
-            (dny / dnf).sqrt() * 0.01
+            0.01 * y0_size / f0_size
         };
-        h = h.min(self.h_max) * self.dir;
-        let mut y1 = [0.0; N];
-        for i in 0..N {
-            y1[i] = y0[i] + h * f0[i];
-        }
-        let f1 = self.eval(sys, t0 + h, &y1)?;
-        let mut der2 = 0.0;
-        for i in 0..N {
-            der2 += ((f1[i] - f0[i]) / sk[i]).powi(2);
-        }
-        der2 = der2.sqrt() / h.abs();
-        let der12 = der2.max(dnf.sqrt());
-        let h1 = if der12 <= 1e-15 {
-            1e-6_f64.max(h.abs() * 1e-3)
+        let trial = self.dir * trial.min(self.h_max);
+        let y_probe: [f64; N] = std::array::from_fn(|i| y0[i] + trial * f0[i]);
+        let f_probe = self.eval(sys, t0 + trial, &y_probe)?;
+        let df: [f64; N] = std::array::from_fn(|i| f_probe[i] - f0[i]);
+        let ypp_size = scaled_norm(&df) / trial.abs();
+        let rate = ypp_size.max(f0_size);
+        let from_error = if rate <= 1e-15 {
+            1e-6_f64.max(trial.abs() * 1e-3)
         } else {
-            (0.01 / der12).powf(1.0 / 8.0)
+            (0.01 / rate).powf(1.0 / 8.0)
         };
-        Ok(self.dir * (100.0 * h.abs()).min(h1).min(self.h_max))
+        Ok(self.dir * (100.0 * trial.abs()).min(from_error).min(self.h_max))
     }
 
     /// Current time \[s\].
@@ -315,7 +324,6 @@ impl<const N: usize> Dop853<N> {
         self.fcur = self.eval(sys, t, &y)?;
         self.has_step = false;
         self.dense_ready = false;
-        self.facold = 1e-4;
         self.last_rejected = false;
         Ok(())
     }
@@ -359,7 +367,7 @@ impl<const N: usize> Dop853<N> {
                 });
             }
             let mut h = self.dir * self.h.abs().min(self.h_max);
-            if 0.1 * h.abs() <= self.t.abs() * UROUND || h == 0.0 {
+            if 0.1 * h.abs() <= self.t.abs() * TIME_RESOLUTION || h == 0.0 {
                 return Err(DynamicsError::StepSizeUnderflow { t: self.t, h });
             }
             let h_proposed = h;
@@ -369,43 +377,35 @@ impl<const N: usize> Dop853<N> {
                 h = t_limit - self.t;
                 last = true;
             }
-            // Stages 1..=11.
-            let mut yi = [0.0; N];
-            for s in 1..12 {
-                for i in 0..N {
-                    let mut acc = 0.0;
-                    for j in 0..s {
-                        acc += A[s][j] * self.k[j][i];
-                    }
-                    yi[i] = self.y[i] + h * acc;
-                }
-                let ts = self.t + C[s] * h;
-                self.k[s] = self.eval(sys, ts, &yi)?;
+            // Stages 1..=11 (stage 0 is the FSAL derivative).
+            for stage in 1..12 {
+                let y_stage = self.stage_state(&self.y, h, stage);
+                let t_stage = self.t + NODES[stage] * h;
+                self.k[stage] = self.eval(sys, t_stage, &y_stage)?;
             }
-            // 8th-order solution and the two error estimates.
+            // Order-8 solution and the squared scaled norms of the two error estimates.
             let mut y_new = [0.0; N];
             let mut comp_new = [0.0; N];
-            let mut err5 = 0.0;
-            let mut err3 = 0.0;
+            let mut sq_err_order5 = 0.0;
+            let mut sq_err_order3 = 0.0;
             for i in 0..N {
-                let mut b8 = 0.0;
-                let mut e5 = 0.0;
-                let mut e3 = 0.0;
-                for j in 0..12 {
-                    let kj = self.k[j][i];
-                    b8 += A[12][j] * kj;
-                    e5 += E5[j] * kj;
-                    e3 += (A[12][j] - BHH[j]) * kj;
+                let (mut slope, mut diff5, mut diff3) = (0.0, 0.0, 0.0);
+                for stage in 0..12 {
+                    let k = self.k[stage][i];
+                    let b = STAGE_MATRIX[12][stage];
+                    slope += b * k;
+                    diff5 += ERROR_WEIGHTS_ORDER5[stage] * k;
+                    diff3 += (b - WEIGHTS_ORDER3[stage]) * k;
                 }
-                // Kahan: add the increment together with the bits lost previously.
-                let incr = h * b8 + self.y_comp[i];
+                // Compensated summation: the increment carries the bits lost last step.
+                let incr = h * slope + self.y_comp[i];
                 y_new[i] = self.y[i] + incr;
                 comp_new[i] = incr - (y_new[i] - self.y[i]);
-                let sk = self.settings.atol_i(i)
+                let w = self.settings.atol_i(i)
                     + self.settings.rtol * self.y[i].abs().max(y_new[i].abs());
-                let sk = if sk > 0.0 { sk } else { f64::MIN_POSITIVE };
-                err5 += (e5 / sk).powi(2);
-                err3 += (e3 / sk).powi(2);
+                let w = if w > 0.0 { w } else { f64::MIN_POSITIVE };
+                sq_err_order5 += (diff5 / w).powi(2);
+                sq_err_order3 += (diff3 / w).powi(2);
             }
             if let Some(index) = first_non_finite(&y_new) {
                 return Err(DynamicsError::NonFiniteState {
@@ -413,19 +413,19 @@ impl<const N: usize> Dop853<N> {
                     index,
                 });
             }
-            let mut deno = err5 + 0.01 * err3;
-            if deno <= 0.0 {
-                deno = 1.0;
+            // Combined estimate |h| e5^2 / sqrt(e5^2 + 0.01 e3^2) (RMS over N): behaves like
+            // the order-5 error for small steps and stays pessimistic for large ones.
+            let mut blend = sq_err_order5 + 0.01 * sq_err_order3;
+            if blend <= 0.0 {
+                blend = 1.0;
             }
-            let err = h.abs() * err5 * (n_inv / deno).sqrt();
-            let fac11 = err.powf(1.0 / 8.0);
+            let err = h.abs() * sq_err_order5 * (n_inv / blend).sqrt();
+            let shrink = err.powf(1.0 / 8.0) / STEP_SAFETY;
             if err <= 1.0 {
                 // Accepted.
-                self.facold = err.max(1e-4);
                 let t_new = if last { t_limit } else { self.t + h };
                 self.k[12] = self.eval(sys, t_new, &y_new)?;
-                let fac = (fac11 / SAFE).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
-                let mut h_new = h / fac;
+                let mut h_new = h / shrink.clamp(1.0 / STEP_RATIO_MAX, 1.0 / STEP_RATIO_MIN);
                 if h_new.abs() > self.h_max {
                     h_new = self.dir * self.h_max;
                 }
@@ -452,52 +452,57 @@ impl<const N: usize> Dop853<N> {
                 self.steps += 1;
                 return Ok(());
             }
-            let h_new = h / (1.0 / FAC_MIN).min(fac11 / SAFE);
+            let h_new = h / shrink.min(1.0 / STEP_RATIO_MIN);
             self.last_rejected = true;
             self.rejected += 1;
             self.h = h_new;
         }
     }
 
-    /// Build the 7th-order continuous extension of the last accepted step (3 extra stages,
+    /// State `y_base + h * sum_j a_(stage, j) k_j` at which stage `stage` is evaluated.
+    fn stage_state(&self, y_base: &[f64; N], h: f64, stage: usize) -> [f64; N] {
+        let row = &STAGE_MATRIX[stage];
+        std::array::from_fn(|i| {
+            let slope: f64 = (0..stage).map(|j| row[j] * self.k[j][i]).sum();
+            y_base[i] + h * slope
+        })
+    }
+
+    /// Build the order-7 continuous extension of the last accepted step (3 extra stages,
     /// once per step) if not yet done.
+    ///
+    /// With s = (t - t_old) / h the interpolant is y_old + sum_m q_m(s) p_m, on the basis
+    /// q = [s, s(1-s), s^2(1-s), s^2(1-s)^2, s^3(1-s)^2, s^3(1-s)^3, s^4(1-s)^3]. The first
+    /// three coefficients make it match y_old, y_new, f_old and f_new (Hermite conditions at
+    /// both ends); the last four are h * sum_j DENSE_WEIGHTS[m-3][j] k_j (HNW II.6).
     fn prepare_dense<S: OdeSystem<N>>(&mut self, sys: &mut S) -> Result<(), DynamicsError> {
         if self.dense_ready {
             return Ok(());
         }
         let h = self.h_old;
-        let mut yi = [0.0; N];
-        for s in 13..16 {
-            for i in 0..N {
-                let mut acc = 0.0;
-                for j in 0..s {
-                    acc += A[s][j] * self.k[j][i];
-                }
-                yi[i] = self.y_old[i] + h * acc;
-            }
-            let ts = self.t_old + C[s] * h;
-            self.k[s] = self.eval(sys, ts, &yi)?;
+        for stage in 13..16 {
+            let y_stage = self.stage_state(&self.y_old, h, stage);
+            let t_stage = self.t_old + NODES[stage] * h;
+            self.k[stage] = self.eval(sys, t_stage, &y_stage)?;
         }
         for i in 0..N {
-            let dy = self.y[i] - self.y_old[i];
-            let bspl = h * self.k[0][i] - dy;
-            self.rcont[0][i] = dy;
-            self.rcont[1][i] = bspl;
-            self.rcont[2][i] = dy - h * self.k[12][i] - bspl;
-            for r in 0..4 {
-                let mut acc = 0.0;
-                for j in 0..16 {
-                    acc += D[r][j] * self.k[j][i];
-                }
-                self.rcont[3 + r][i] = h * acc;
+            let chord = self.y[i] - self.y_old[i];
+            let start_dev = h * self.k[0][i] - chord;
+            let end_dev = h * self.k[12][i] - chord;
+            self.interp[0][i] = chord;
+            self.interp[1][i] = start_dev;
+            self.interp[2][i] = -(start_dev + end_dev);
+            for (m, weights) in DENSE_WEIGHTS.iter().enumerate() {
+                let slope: f64 = (0..16).map(|j| weights[j] * self.k[j][i]).sum();
+                self.interp[3 + m][i] = h * slope;
             }
         }
         self.dense_ready = true;
         Ok(())
     }
 
-    /// State at `t` inside the last accepted step `[t_old, t]` from the 7th-order dense
-    /// output (Hairer II.6); exact end points return the stored states. The first call per
+    /// State at `t` inside the last accepted step `[t_old, t]` from the order-7 dense
+    /// output (HNW II.6); exact end points return the stored states. The first call per
     /// step costs 3 evaluations. Errors when there is no step or `t` is outside it.
     pub fn dense_at<S: OdeSystem<N>>(
         &mut self,
@@ -523,14 +528,17 @@ impl<const N: usize> Dop853<N> {
         }
         self.prepare_dense(sys)?;
         let s = (t - self.t_old) / self.h_old;
-        let s1 = 1.0 - s;
-        let r = &self.rcont;
-        let mut out = [0.0; N];
-        for i in 0..N {
-            let inner = r[3][i] + s * (r[4][i] + s1 * (r[5][i] + s * r[6][i]));
-            out[i] = self.y_old[i] + s * (r[0][i] + s1 * (r[1][i] + s * (r[2][i] + s1 * inner)));
+        let u = 1.0 - s;
+        // Basis q_m(s): multiply alternately by s and by (1 - s).
+        let mut basis = [0.0; 7];
+        basis[0] = s;
+        for m in 1..7 {
+            basis[m] = basis[m - 1] * if m % 2 == 1 { u } else { s };
         }
-        Ok(out)
+        Ok(std::array::from_fn(|i| {
+            let sum: f64 = (0..7).map(|m| basis[m] * self.interp[m][i]).sum();
+            self.y_old[i] + sum
+        }))
     }
 
     /// Step until exactly `t_target` (the last step is shortened to land on it).
@@ -546,8 +554,8 @@ impl<const N: usize> Dop853<N> {
     }
 }
 
-/// Integrate `y' = f(t, y)` from `(t0, y0)` to `t_end` with DOP853 (Hairer, Norsett & Wanner,
-/// Solving ODEs I, sec. II.10), calling `on_output(t, y)` once for every entry of
+/// Integrate `y' = f(t, y)` from `(t0, y0)` to `t_end` with the Dormand-Prince order-8
+/// method (Hairer, Norsett & Wanner, Solving ODEs I, sec. II.5; dense output II.6), calling `on_output(t, y)` once for every entry of
 /// `output_times` (sorted in the direction of integration, all within `[t0, t_end]`; repeats
 /// allowed). Outputs strictly inside a step come from the 7th-order dense output (steps are
 /// never shortened for them); an output equal to `t0` or `t_end` gets the exact state. The

@@ -1,15 +1,26 @@
-//! The Dormand-Prince 8(5,3) coefficients with the 7th-order dense-output extension.
+//! Coefficients of the Dormand-Prince order-8 Runge-Kutta method with embedded order-5 and
+//! order-3 error estimates and its order-7 continuous extension.
 //!
-//! Published numbers of Hairer, Norsett & Wanner, *Solving ODEs I*, 2nd ed., sec. II.10
-//! (Dormand & Prince 1980; Prince & Dormand 1981), as distributed with Hairer's DOP853 code
-//! (transcribed numbers only). Stage indices are 0-based: stages 0..=11 form the step, the
-//! solution weights are row 12 (`B`), stage 12 is f(t+h, y_new) (FSAL), stages 13..=15 are the
-//! extra dense-output stages.
+//! Source: the published coefficients of Prince & Dormand, "High order embedded Runge-Kutta
+//! formulae", J. Comput. Appl. Math. 7 (1981) 67-75 (the 13-stage 8(7) family from which the
+//! 12-stage order-8 formula with 5th/3rd-order estimators is derived), as tabulated in
+//! Hairer, Norsett & Wanner, *Solving Ordinary Differential Equations I*, 2nd ed. (Springer
+//! 1993), sec. II.5 (the method) and sec. II.6 (dense output). The numbers are facts; they
+//! are checked independently of their transcription by
+//! * the order conditions in this file's tests (row sums, the quadrature conditions of
+//!   orders 1..8, tree conditions up to order 8, the embedded estimators' orders, the
+//!   dense-output interpolation conditions) to 1e-15 or better, and
+//! * `tests/test_dop853_tableau.py`, which parses this file and compares every number with
+//!   `scipy.integrate._ivp.dop853_coefficients`.
+//!
+//! Stage indices are 0-based: stages 0..=11 form the step, row 12 of [`STAGE_MATRIX`] holds
+//! the order-8 weights b_j (stage 12 is f(t + h, y_new), the first stage of the next step),
+//! stages 13..=15 are the three extra stages of the dense output.
 
 #![allow(clippy::excessive_precision, clippy::unreadable_literal)]
 
 /// Nodes c_i, i = 0..=15.
-pub const C: [f64; 16] = [
+pub const NODES: [f64; 16] = [
     0.0,
     0.526001519587677318785587544488e-01,
     0.789002279381515978178381316732e-01,
@@ -28,8 +39,8 @@ pub const C: [f64; 16] = [
     0.777777777777777777777777777778,
 ];
 
-/// Runge-Kutta matrix a_ij (row 12 = the 8th-order weights b_j).
-pub const A: [[f64; 16]; 16] = [
+/// Runge-Kutta matrix a_ij (row 12 = the order-8 weights b_j).
+pub const STAGE_MATRIX: [[f64; 16]; 16] = [
     [
         0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
     ],
@@ -305,8 +316,9 @@ pub const A: [[f64; 16]; 16] = [
     ],
 ];
 
-/// Weights `bhh` of the embedded 3rd-order solution (stages 0..=11); E3 = b - bhh.
-pub const BHH: [f64; 12] = [
+/// Weights of the embedded order-3 solution (stages 0..=11); its error estimate is
+/// sum_j (b_j - w_j) k_j.
+pub const WEIGHTS_ORDER3: [f64; 12] = [
     0.244094488188976377952755905512,
     0.0,
     0.0,
@@ -321,8 +333,9 @@ pub const BHH: [f64; 12] = [
     0.220588235294117647058823529412e-1,
 ];
 
-/// Weights of the 5th-order error estimate (b - b_hat5), stages 0..=11.
-pub const E5: [f64; 12] = [
+/// Weights b_j - b5_j of the order-5 error estimate (b5 = the embedded order-5 weights),
+/// stages 0..=11.
+pub const ERROR_WEIGHTS_ORDER5: [f64; 12] = [
     0.1312004499419488073250102996e-1,
     0.0,
     0.0,
@@ -337,8 +350,9 @@ pub const E5: [f64; 12] = [
     -0.2235530786388629525884427845e-1,
 ];
 
-/// Dense-output coefficients d_ij of the 4 highest interpolation terms, stages 0..=15.
-pub const D: [[f64; 16]; 4] = [
+/// Dense-output weights: row m gives the coefficient h * sum_j w_mj k_j of the basis
+/// polynomial q_(m+3)(s) of the order-7 interpolant (see `Dop853::dense_at`), stages 0..=15.
+pub const DENSE_WEIGHTS: [[f64; 16]; 4] = [
     [
         -0.84289382761090128651353491142e+1,
         0.0,
@@ -412,3 +426,192 @@ pub const D: [[f64; 16]; 4] = [
         -0.14972683625798562581422125276e+3,
     ],
 ];
+
+/// Order conditions of the tableau (Butcher's conditions, HNW II.2, table 2.2; dense output
+/// II.6): checks of the numbers that do not depend on how they were obtained.
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const B: [f64; 16] = STAGE_MATRIX[12];
+
+    /// sum_i u_i v_i, with the products and the sum rounded once each (fma keeps the
+    /// rounding of the check far below its tolerance).
+    fn dot(u: &[f64], v: &[f64]) -> f64 {
+        let (mut hi, mut lo) = (0.0_f64, 0.0_f64);
+        for (a, b) in u.iter().zip(v) {
+            let p = a * b;
+            let p_err = a.mul_add(*b, -p);
+            let s = hi + p;
+            let bb = s - hi;
+            lo += (hi - (s - bb)) + (p - bb) + p_err;
+            hi = s;
+        }
+        hi + lo
+    }
+
+    /// A v for the full 16x16 matrix.
+    fn a_times(v: &[f64; 16]) -> [f64; 16] {
+        std::array::from_fn(|i| dot(&STAGE_MATRIX[i], v))
+    }
+
+    fn c_pow(k: i32) -> [f64; 16] {
+        std::array::from_fn(|i| NODES[i].powi(k))
+    }
+
+    /// sum_i |u_i v_i|: the size of the terms of `dot(u, v)`.
+    fn mag(u: &[f64], v: &[f64]) -> f64 {
+        u.iter().zip(v).map(|(a, b)| (a * b).abs()).sum()
+    }
+
+    /// Asserts |got - want| <= 1e-15 * max(1, size): 1e-15 absolute where the terms are of
+    /// order one; where they are larger, storing each ~30-digit coefficient in f64 already
+    /// moves the sum by up to 1.1e-16 * size, so the bound scales with it.
+    fn check(name: &str, got: f64, want: f64, size: f64, worst: &mut f64) {
+        let err = (got - want).abs();
+        let tol = 1e-15 * size.max(1.0);
+        *worst = f64::max(*worst, err / size.max(1.0));
+        assert!(
+            err <= tol,
+            "{name}: {got:e} vs {want:e} (error {err:e} > {tol:e})"
+        );
+    }
+
+    #[test]
+    fn row_sums_equal_the_nodes() {
+        let mut worst = 0.0;
+        for i in 1..16 {
+            let sum = dot(&STAGE_MATRIX[i], &[1.0; 16]);
+            check(
+                &format!("row {i}"),
+                sum,
+                NODES[i],
+                mag(&STAGE_MATRIX[i], &[1.0; 16]),
+                &mut worst,
+            );
+            // Explicit method: a_ij = 0 for j >= i.
+            assert!(
+                STAGE_MATRIX[i][i..].iter().all(|&a| a == 0.0),
+                "row {i} not explicit"
+            );
+        }
+        println!("row sums vs c_i: max error {worst:.1e} (relative to max(1, sum|a_ij|))");
+    }
+
+    #[test]
+    fn order_8_conditions_of_the_main_weights() {
+        let mut worst = 0.0;
+        // Quadrature conditions (bushy trees): sum b_i c_i^(k-1) = 1/k, k = 1..8.
+        for k in 1..=8 {
+            let ck = c_pow(k - 1);
+            let got = dot(&B, &ck);
+            check(
+                &format!("quadrature k={k}"),
+                got,
+                1.0 / k as f64,
+                mag(&B, &ck),
+                &mut worst,
+            );
+        }
+        let c = c_pow(1);
+        let ac = a_times(&c);
+        let bc: [f64; 16] = std::array::from_fn(|i| B[i] * NODES[i]);
+        let bc5: [f64; 16] = std::array::from_fn(|i| B[i] * NODES[i].powi(5));
+        // Tree conditions sum b Phi(t) = 1/gamma(t).
+        let mut tall = c;
+        for _ in 0..6 {
+            tall = a_times(&tall);
+        }
+        let (ac2, aac, ac6) = (a_times(&c_pow(2)), a_times(&ac), a_times(&c_pow(6)));
+        let trees: [(&str, &[f64; 16], &[f64; 16], f64); 7] = [
+            ("b.Ac (order 3)", &B, &ac, 1.0 / 6.0),
+            ("b.c*Ac (order 4)", &bc, &ac, 1.0 / 8.0),
+            ("b.Ac^2 (order 4)", &B, &ac2, 1.0 / 12.0),
+            ("b.AAc (order 4)", &B, &aac, 1.0 / 24.0),
+            ("b.Ac^6 (order 8)", &B, &ac6, 1.0 / 56.0),
+            ("b.c^5*Ac (order 8)", &bc5, &ac, 1.0 / 16.0),
+            ("b.A^6c (order 8)", &B, &tall, 1.0 / 40320.0),
+        ];
+        for (name, u, v, want) in trees {
+            check(name, dot(u, v), want, mag(u, v), &mut worst);
+        }
+        println!("order-8 conditions (8 quadrature, 7 trees): max error {worst:.1e}");
+    }
+
+    #[test]
+    fn embedded_estimators_have_orders_5_and_3() {
+        let mut worst = 0.0;
+        let mut e = [0.0; 16];
+        e[..12].copy_from_slice(&ERROR_WEIGHTS_ORDER5);
+        // b - b5 annihilates every condition of order <= 5.
+        for k in 1..=5 {
+            let ck = c_pow(k - 1);
+            check(
+                &format!("e5 quadrature k={k}"),
+                dot(&e, &ck),
+                0.0,
+                mag(&e, &ck),
+                &mut worst,
+            );
+        }
+        let ac = a_times(&c_pow(1));
+        let ec: [f64; 16] = std::array::from_fn(|i| e[i] * NODES[i]);
+        let aac = a_times(&ac);
+        check("e5.Ac", dot(&e, &ac), 0.0, mag(&e, &ac), &mut worst);
+        check("e5.AAc", dot(&e, &aac), 0.0, mag(&e, &aac), &mut worst);
+        check("e5.c*Ac", dot(&ec, &ac), 0.0, mag(&ec, &ac), &mut worst);
+        // ... and not the order-6 quadrature condition (else it would not estimate an error).
+        let e6 = dot(&e, &c_pow(5));
+        assert!(e6.abs() > 1e-6, "order-5 estimator is of order 6: {e6:e}");
+        // The order-3 solution w: sum w = 1, w.c = 1/2, w.c^2 = 1/3, w.Ac = 1/6.
+        let mut w = [0.0; 16];
+        w[..12].copy_from_slice(&WEIGHTS_ORDER3);
+        for k in 1..=3 {
+            let ck = c_pow(k - 1);
+            let got = dot(&w, &ck);
+            check(
+                &format!("w3 quadrature k={k}"),
+                got,
+                1.0 / k as f64,
+                mag(&w, &ck),
+                &mut worst,
+            );
+        }
+        check("w3.Ac", dot(&w, &ac), 1.0 / 6.0, mag(&w, &ac), &mut worst);
+        println!("embedded order-5/order-3 conditions: max error {worst:.1e} (e5.c^5 = {e6:.3e})");
+    }
+
+    /// The interpolant y_old + h sum_j b_j(s) k_j (basis of `Dop853::dense_at`) satisfies
+    /// sum_j b_j(s) c_j^(k-1) = s^k / k for k = 1..7 at every s (order 7, HNW II.6).
+    #[test]
+    fn dense_output_weights_have_order_7() {
+        let mut worst = 0.0;
+        for s in [0.1_f64, 0.3, 0.5, 0.77, 0.95] {
+            let u = 1.0 - s;
+            let q = [
+                s,
+                s * u,
+                s * s * u,
+                s * s * u * u,
+                s.powi(3) * u * u,
+                s.powi(3) * u.powi(3),
+                s.powi(4) * u.powi(3),
+            ];
+            let bs: [f64; 16] = std::array::from_fn(|j| {
+                let (d0, d12) = (f64::from(u8::from(j == 0)), f64::from(u8::from(j == 12)));
+                let mut v = q[0] * B[j] + q[1] * (d0 - B[j]) + q[2] * (2.0 * B[j] - d0 - d12);
+                for m in 0..4 {
+                    v += q[3 + m] * DENSE_WEIGHTS[m][j];
+                }
+                v
+            });
+            for k in 1..=7 {
+                let want = s.powi(k) / k as f64;
+                let ck = c_pow(k - 1);
+                let (got, size) = (dot(&bs, &ck), mag(&bs, &ck));
+                check(&format!("dense s={s} k={k}"), got, want, size, &mut worst);
+            }
+        }
+        println!("dense-output quadrature conditions k = 1..7: max error {worst:.1e}");
+    }
+}

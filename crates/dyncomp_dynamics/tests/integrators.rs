@@ -173,6 +173,55 @@ fn rk4_is_fourth_order_on_kepler_orbit() {
     assert!(e_jeod < 1e-4);
 }
 
+/// Position error of the order-8 solution with a fixed step `h` over `t_end`: tolerances so
+/// loose that every step is accepted, `h_init = h_max = h`.
+fn dop853_fixed_step_error(h: f64, t_end: f64) -> f64 {
+    let mut sys = Kepler { mu: MU, calls: 0 };
+    let fixed = Dop853Settings {
+        rtol: 1e10,
+        atol: 1e10,
+        h_init: h,
+        h_max: h,
+        max_steps: 100_000,
+        atol_vec: None,
+    };
+    let stats = dop853_integrate(&mut sys, 0.0, &y0(), t_end, &[], &fixed, &mut |_, _| {}).unwrap();
+    let n = (t_end / h).round() as u64;
+    assert_eq!(
+        (stats.steps, stats.rejected),
+        (n, 0),
+        "not a fixed-step run"
+    );
+    let exact = KeplerOrbit::new(R0, V0, MU).state(t_end, MU);
+    dist(&stats.y_end[..3], &exact[..3])
+}
+
+/// The main solution is of order 8: halving a fixed step divides the global error by
+/// ~2^8 = 256 (HNW II.5), against the analytic Kepler orbit.
+#[test]
+fn dop853_main_solution_is_eighth_order() {
+    let t_end = 5520.0; // about one orbit, a multiple of every step below
+    let errs: Vec<f64> = [460.0, 230.0, 115.0]
+        .iter()
+        .map(|&h| dop853_fixed_step_error(h, t_end))
+        .collect();
+    let ratios = [errs[0] / errs[1], errs[1] / errs[2]];
+    let orders = ratios.map(f64::log2);
+    println!(
+        "DOP853 fixed h = 460/230/115 s over {t_end} s: position errors {:.3e} / {:.3e} / {:.3e} m, \
+         ratios {:.1} / {:.1}, observed orders {:.2} / {:.2}",
+        errs[0], errs[1], errs[2], ratios[0], ratios[1], orders[0], orders[1]
+    );
+    // Smallest error >> the ~1e-9 m rounding level of a 7e6 m position.
+    assert!(
+        errs[2] > 1e-6,
+        "errors too close to rounding to measure the order"
+    );
+    for p in orders {
+        assert!((7.5..8.5).contains(&p), "observed order {p}, want 8");
+    }
+}
+
 fn settings(rtol: f64) -> Dop853Settings<6> {
     Dop853Settings {
         rtol,
