@@ -83,9 +83,9 @@ pub fn nutation_iau80(jd_tt: JulianDate) -> (f64, f64) {
     let t = centuries(jd_tt);
     let fa = fundamental_args_iau80(jd_tt);
     let (mut dpsi, mut deps) = (0.0, 0.0);
-    // Smallest terms first would be marginally more accurate; JEOD's table order is kept so
-    // that the sums are formed as JEOD forms them (differences are ~1e-19 rad either way).
-    for term in NUTATION_IAU1980.iter() {
+    // The table is in decreasing amplitude: summing from its end adds the smallest terms
+    // first (JEOD's own order differs; the sums agree to ~1e-19 rad).
+    for term in NUTATION_IAU1980.iter().rev() {
         let arg: f64 = term
             .mult
             .iter()
