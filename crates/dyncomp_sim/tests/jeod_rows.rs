@@ -144,3 +144,58 @@ fn run_9a_rows_rk4_parity() {
     println!("RUN_9A rk4_parity vs JEOD: max |dr| = {perr:e} m, max attitude error = {aerr:e} deg");
     assert!(perr <= 1e-3 && aerr <= 1e-6);
 }
+
+/// The profiled run reproduces the plain run bit for bit (8x8 field, MET drag, both modes) and
+/// its split is consistent: every model was timed, the parts do not exceed the total, and the
+/// plain run carries no profile.
+#[test]
+fn profiled_run_reproduces_plain_run() {
+    let field = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/data/gravity/GGM05C_8x8_truncated.gfc"
+    );
+    assert!(
+        std::path::Path::new(field).exists(),
+        "GGM05C 8x8 field missing at {field}"
+    );
+    for (method, duration) in [("dop853", 1200.0), ("rk4_parity", 120.0)] {
+        let mut v = typical(duration);
+        v["gravity"]["field"] = json!({"name": "GGM05C", "path": field, "degree": 8, "order": 8});
+        v["atmosphere"]["model"] = json!("met2");
+        v["drag"]["enabled"] = json!(true);
+        v["integrator"]["method"] = json!(method);
+        v["integrator"]["rtol"] = json!(1e-13);
+        v["integrator"]["atol"] = json!(1e-6);
+        let cfg: ScenarioConfig = serde_json::from_value(v).unwrap();
+        let plain = run(&cfg).unwrap();
+        let prof = dyncomp_sim::run_profiled(&cfg, true).unwrap();
+        assert!(plain.stats.profile.is_none());
+        let mut worst = 0.0f64;
+        for ((na, a), (nb, b)) in plain.columns.iter().zip(&prof.columns) {
+            assert_eq!(na, nb);
+            for (x, y) in a.iter().zip(b) {
+                assert!(x.to_bits() == y.to_bits(), "{method} {na}: {x} vs {y}");
+                worst = worst.max((x - y).abs());
+            }
+        }
+        let p = prof.stats.profile.expect("profile requested");
+        let parts = p.gravity_s + p.ephemeris_s + p.atmosphere_s + p.earth_orientation_s;
+        println!(
+            "{method}: profiled columns differ by {worst:e}; total {:.3} ms = gravity {:.3} \
+             ({}) + atmosphere {:.3} ({}) + earth orientation {:.3} ({}) + rest {:.3}",
+            p.total_s * 1e3,
+            p.gravity_s * 1e3,
+            p.gravity_calls,
+            p.atmosphere_s * 1e3,
+            p.atmosphere_calls,
+            p.earth_orientation_s * 1e3,
+            p.earth_orientation_calls,
+            p.rest_s * 1e3
+        );
+        assert_eq!(worst, 0.0);
+        assert!(p.gravity_calls >= prof.stats.derivative_evaluations);
+        assert!(p.atmosphere_calls > 0 && p.earth_orientation_calls > 0);
+        assert_eq!(p.ephemeris_calls, 0);
+        assert!(parts <= p.total_s && p.rest_s >= 0.0 && p.log_s <= p.total_s);
+    }
+}
