@@ -2,12 +2,11 @@
 //!
 //! The method is described in Hairer, Norsett & Wanner, *Solving Ordinary Differential
 //! Equations I*, 2nd ed. (Springer 1993): the explicit 12-stage order-8 Runge-Kutta formula of
-//! Dormand & Prince with its embedded order-5 and order-3 error estimates (sec. II.5, "an
-//! 8th order embedded method"; the combined error measure is stated with the numerical
-//! experiments of sec. II.10), step-size control by the standard controller
-//! h_new = h * clamp(0.9 * err^(-1/8), 1/6, 3) (sec. II.4, eqs. 4.12-4.13), the initial step
-//! size of sec. II.4 ("starting step size", steps a-f) and the continuous extension of order 7
-//! with three extra stages (sec. II.6, dense output). Coefficients and their independent
+//! Dormand & Prince with its embedded order-5 and order-3 error estimates (sec. II.5; the
+//! combined error measure is stated with the numerical experiments of sec. II.10),
+//! step-size control by the standard controller h_new = h * clamp(0.9 * err^(-1/8), 1/3, 6)
+//! (sec. II.4), the automatic initial step size of sec. II.4 and the continuous extension of
+//! order 7 with three extra stages (sec. II.6, dense output). Coefficients and their independent
 //! checks: `src/dop853_tableau.rs`.
 //!
 //! Two levels of API:
@@ -26,7 +25,7 @@ use crate::{DynamicsError, OdeSystem};
 /// Relative resolution of the time variable below which a step counts as underflowed
 /// (about the f64 machine epsilon, 2.2e-16).
 const TIME_RESOLUTION: f64 = 2.3e-16;
-/// Safety factor of the step-size prediction (HNW II.4, eq. 4.13).
+/// Safety factor of the step-size prediction (HNW II.4).
 const STEP_SAFETY: f64 = 0.9;
 /// Bounds on the ratio new step / old step (HNW II.4: shrink at most 3x, grow at most 6x).
 const STEP_RATIO_MIN: f64 = 0.333;
@@ -34,7 +33,7 @@ const STEP_RATIO_MAX: f64 = 6.0;
 
 /// Settings of the adaptive integrator.
 ///
-/// The error of a step is measured in a weighted RMS norm (HNW II.4, eq. 4.11): component `i`
+/// The error of a step is measured in a weighted RMS norm (HNW II.4): component `i`
 /// is scaled by `sk_i = atol_i + rtol * max(|y_old_i|, |y_new_i|)`, with
 /// `atol_i = atol_vec[i]` when given, otherwise `atol`. Use `atol_vec` when the state mixes
 /// units (metres, m/s, quaternion, rad/s).
@@ -237,7 +236,7 @@ impl<const N: usize> Dop853<N> {
         }
     }
 
-    /// Initial step size (HNW II.4, "starting step size"): a trial step from the ratio of
+    /// Automatic initial step size (HNW II.4): a trial step from the ratio of
     /// the scaled norms of y0 and f0, an explicit Euler probe for the size of y'', then the
     /// step whose order-8 error term would be 0.01 in the scaled norm.
     fn initial_step<S: OdeSystem<N>>(&mut self, sys: &mut S) -> Result<f64, DynamicsError> {
