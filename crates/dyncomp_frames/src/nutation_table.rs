@@ -6,14 +6,15 @@
 //! The rows are in the standard's order (decreasing amplitude in longitude) with its
 //! argument multipliers, periods and units (0.0001" and 0.0001" per Julian century), read
 //! from public reproductions of the table: the IAU 1980 table of
-//! <http://www.levante.org/svarogich/en/memo04.html> (rows 1-55) and the one tabulated with
-//! periods in RTKLIB's `rtkcmn.c` (all rows; numbers only). The standard writes a few terms
-//! with negated multipliers (e.g. row 5, -l', period -365.3 d, amplitude -1426): the same
-//! term as +l' with the longitude amplitudes negated.
+//! <http://www.levante.org/svarogich/en/memo04.html> (rows 1-53 as read) and the one
+//! tabulated with periods in RTKLIB's `rtkcmn.c` (all 106 rows; numbers only); the two agree
+//! on every row both show. The standard writes a few terms with negated multipliers (e.g.
+//! row 5, -l', period -365.3 d, amplitude -1426): the same term as +l' with the longitude
+//! amplitudes negated.
 //!
 //! The periods are informative (not used in the sums). Rows 79 and 81 carry the periods
 //! that follow from their arguments (32.8 d for l - 2F + 2D, 23.8 d for l + 2F - 2D); the
-//! reproduction read had the two interchanged.
+//! RTKLIB reproduction has the two interchanged (rows beyond 53 not visible in the other).
 //!
 //! Independent checks (crates/dyncomp_frames/tests/nutation_table.rs, tests/test_frames_erfa.py):
 //! every period against the one implied by the multipliers and the rates of the
