@@ -322,6 +322,12 @@ impl ParityEarthOrientation {
         self.jd_tt_last_update = jd_tt;
     }
 
+    /// The cached slow part: precession P, nutation N (conventional matrices) and the equation
+    /// of the equinoxes [rad], as [`ParityEarthOrientation::at`] assembles them.
+    pub fn slow_matrices(&self) -> (Mat3, Mat3, f64) {
+        (self.slow.p, self.slow.n, self.slow.eqeq)
+    }
+
     /// Orientation at UT1 date `jd_ut1` with the cached slow part; the UT1 date is reduced to
     /// one truncated-JD double as JEOD holds it (see [`ParityEarthOrientation::at_tjt`]).
     pub fn at(&self, jd_ut1: JulianDate) -> EarthOrientation {

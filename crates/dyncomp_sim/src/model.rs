@@ -12,7 +12,7 @@ use dyncomp_dynamics::{
 use dyncomp_ephem::De405;
 use dyncomp_frames::{
     earth_orientation_with_nutation, geodetic_from_ecef, gmst_seconds_jeod, jeod_ut1_tjt,
-    wrap_two_pi, EarthOrientation, NutationFit, ParityEarthOrientation,
+    polar_motion, wrap_two_pi, EarthOrientation, NutationFit, ParityEarthOrientation,
 };
 use dyncomp_gravity::{
     accel_point_mass, accel_third_body, accel_third_body_direct, gradient_point_mass,
@@ -189,6 +189,8 @@ pub struct Env {
     /// stages 2 and 3 share a time, and its stage 4 is the next step's stage 1. Cleared by
     /// [`Env::clear_time_caches`] whenever the parity model's slow part is refreshed.
     pub t_ecef_cache: Cell<Option<(f64, Mat3)>>,
+    /// Parity mode: N P of the current slow part and its EqEq (cleared with the time caches).
+    pub np_cache: Cell<Option<(Mat3, f64)>>,
     /// Last Sun and Moon positions, by simulation time (a pure function of time).
     pub sun_moon_cache: Cell<Option<(f64, SunMoonPos)>>,
 }
@@ -234,9 +236,7 @@ impl Env {
         let t0 = self.prof.start();
         let mut eo = self.orientation_untimed(t_s);
         if matches!(self.earth, EarthMode::Parity(_)) {
-            let secs = gmst_seconds_jeod(jeod_ut1_tjt(&self.time, t_s));
-            let gmst = (secs % 86400.0) / 240.0 * (std::f64::consts::PI / 180.0);
-            let gast = wrap_two_pi(gmst + eo.eqeq);
+            let (gmst, gast) = self.parity_gmst_gast(t_s, eo.eqeq);
             eo.gmst = gmst;
             eo.gast = gast;
             eo.r = rot3(gast);
@@ -251,14 +251,44 @@ impl Env {
         eo
     }
 
-    /// `orientation_deriv(t_s).t_j2000_to_ecef`, reused when asked again for the same time.
+    /// GMST and GAST [rad] of the parity per-evaluation update (see [`Env::orientation_deriv`]).
+    fn parity_gmst_gast(&self, t_s: f64, eqeq: f64) -> (f64, f64) {
+        let secs = gmst_seconds_jeod(jeod_ut1_tjt(&self.time, t_s));
+        let gmst = (secs % 86400.0) / 240.0 * (std::f64::consts::PI / 180.0);
+        (gmst, wrap_two_pi(gmst + eqeq))
+    }
+
+    /// `orientation_deriv(t_s).t_j2000_to_ecef`, reused when asked again for the same time; in
+    /// parity mode formed from the cached N P product of the current slow part (same arithmetic).
     pub fn t_ecef_deriv(&self, t_s: f64) -> Mat3 {
         if let Some((t, m)) = self.t_ecef_cache.get() {
             if t == t_s {
                 return m;
             }
         }
-        let m = self.orientation_deriv(t_s).t_j2000_to_ecef;
+        let m = match &self.earth {
+            EarthMode::Parity(par) => {
+                let t0 = self.prof.start();
+                let (np, eqeq) = match self.np_cache.get() {
+                    Some(c) => c,
+                    None => {
+                        let (p, n, eqeq) = par.slow_matrices();
+                        let c = (mat_mul(&n, &p), eqeq);
+                        self.np_cache.set(Some(c));
+                        c
+                    }
+                };
+                let (_, gast) = self.parity_gmst_gast(t_s, eqeq);
+                let rnp = mat_mul(&rot3(gast), &np);
+                let m = match self.polar {
+                    Some([xp, yp]) => mat_mul(&polar_motion(xp, yp), &rnp),
+                    None => rnp,
+                };
+                self.prof.stop(t0, Slot::EarthOrientation);
+                m
+            }
+            EarthMode::Exact(_) => self.orientation_deriv(t_s).t_j2000_to_ecef,
+        };
         self.t_ecef_cache.set(Some((t_s, m)));
         m
     }
@@ -266,6 +296,7 @@ impl Env {
     /// Forget the time-keyed values (the Earth orientation model changed).
     pub fn clear_time_caches(&self) {
         self.t_ecef_cache.set(None);
+        self.np_cache.set(None);
     }
 
     /// [`Env::sun_moon`], reused when asked again for the same time.

@@ -312,6 +312,7 @@ fn build_env(cfg: &ScenarioConfig) -> Result<Env, SimError> {
         flattening_inv: cfg.earth.flattening_inv,
         prof: Profiler::default(),
         t_ecef_cache: Cell::new(None),
+        np_cache: Cell::new(None),
         sun_moon_cache: Cell::new(None),
     };
     if env.ephem.is_some() {
