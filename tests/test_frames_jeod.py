@@ -116,15 +116,24 @@ def test_nutation_table_term_by_term(shared: Path) -> None:
     ref = [ln.split() for ln in path.read_text().splitlines() if ln.strip() and ln[0] != "#"]
     ours = _core.nutation_table()
     assert len(ref) == 106 and len(ours) == 106
+    # Our table follows the standard's order (decreasing amplitude); the shared copy another
+    # order, and a term may appear with all arguments negated (then the sine coefficients flip
+    # sign): match terms by their multipliers of (l, l', F, D, Omega).
+    by_mult = {tuple(int(x) for x in r[1:6]): tuple(float(x) for x in r[6:10]) for r in ref}
+    assert len(by_mult) == 106
     mismatches = 0
-    for k, (r, o) in enumerate(zip(ref, ours, strict=True)):
-        assert int(r[0]) == k
-        want = tuple(int(x) for x in r[1:6]) + tuple(float(x) for x in r[6:10])
-        if tuple(o) != want:
+    for o in ours:
+        m, (a, b, c, d) = tuple(int(x) for x in o[:5]), o[5:9]
+        if m not in by_mult:
+            m, a, b = tuple(-x for x in m), -a, -b
+        want = by_mult.pop(m, None)
+        if want != (a, b, c, d):
             mismatches += 1
-            print(f"term {k}: ours {o} shared {want}")
-    print(f"nutation table: 106 terms, {mismatches} coefficient mismatches")
-    assert mismatches == 0
+            print(f"term {m}: ours {(a, b, c, d)} shared {want}")
+    print(
+        f"nutation table: 106 terms, {mismatches} coefficient mismatches, {len(by_mult)} unmatched"
+    )
+    assert mismatches == 0 and not by_mult
 
 
 STATE_RUNS = [
