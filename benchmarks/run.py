@@ -9,6 +9,7 @@ scenario of the catalogue in both modes and prints the suite's totals.
     python benchmarks/run.py                      # RUN_2
     python benchmarks/run.py --scenarios RUN_2 RUN_7D --repeat 5
     python benchmarks/run.py --all --repeat 1 --no-profile
+    python benchmarks/run.py --all --dump /tmp/cfgs   # contract JSON for the Rust example
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from pathlib import Path
 
 from dyncomp import _core
 from dyncomp.catalogue import load_scenario, scenario_ids
@@ -75,8 +77,28 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--no-profile", action="store_true", help="skip the profiled run")
     ap.add_argument("--json", help="also write the results to this JSON file")
+    ap.add_argument(
+        "--dump",
+        metavar="DIR",
+        help="only write each scenario's contract JSON (both modes) to DIR, for "
+        "`cargo run --release -p dyncomp_sim --example profile -- DIR/*.json`",
+    )
     args = ap.parse_args()
     ids = scenario_ids() if args.all else args.scenarios
+    if args.dump:
+        out = Path(args.dump)
+        out.mkdir(parents=True, exist_ok=True)
+        for sid in ids:
+            sc = load_scenario(sid)
+            for mode in MODES:
+                try:
+                    check_models(sc)
+                    cfg = sc.to_engine_config(mode)
+                except ModelNotAvailableError as exc:
+                    print(f"{sid} {mode}: not written: {exc}")
+                    continue
+                (out / f"{sid}__{mode}.json").write_text(json.dumps(cfg))
+        return
     rows = []
     for sid in ids:
         for mode in MODES:

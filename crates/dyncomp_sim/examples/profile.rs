@@ -1,4 +1,4 @@
-//! Run resolved scenarios (contract JSON files, e.g. written by `benchmarks/run.py --dump`)
+//! Run resolved scenarios (contract JSON files, e.g. written by `benchmarks/run.py --dump DIR`)
 //! and print best wall time, work counters and the per-model split of a profiled run.
 //!
 //!     cargo run --release -p dyncomp_sim --example profile -- cfg1.json [cfg2.json ...]
