@@ -10,8 +10,7 @@ use crate::model::{
 use crate::{ModelProfile, RunOutput, RunStats, SimError};
 use dyncomp_atmos::MET_TOP_ALTITUDE_M;
 use dyncomp_dynamics::{
-    dop853_integrate, quat_from_transform, quat_normalize, quat_to_transform, rk4_step,
-    Dop853Settings,
+    quat_from_transform, quat_normalize, quat_to_transform, rk4_step, Dop853, Dop853Settings,
 };
 use dyncomp_frames::{
     check_ellipsoid, euler_to_matrix, geodetic_from_ecef, lvlh_from_rv, matrix_to_euler,
@@ -589,7 +588,8 @@ fn dop853_atol(atol_m: f64) -> [f64; 13] {
     a
 }
 
-/// Adaptive DOP853 with dense output on the log grid, restarted at every wrench switching time.
+/// Adaptive DOP853 restarted at every wrench switching time; a step lands on the next log time
+/// when it covers at least 3/4 of the way there, other log times come from the dense output.
 fn run_dop853(
     cfg: &ScenarioConfig,
     s: &mut Setup,
@@ -642,15 +642,36 @@ fn run_dop853(
         let held = held_at(cfg, s, a, &y)?;
         let model = &mut s.model;
         let mut sys = |tt: f64, yy: &State| model.eval(tt, yy, &held).0;
-        let mut on_out = |t: f64, yy: &State| rows.push((t, *yy));
-        let st =
-            dop853_integrate(&mut sys, a, &y, b, &outs, &settings, &mut on_out).map_err(|e| {
-                SimError::Integration {
-                    scenario: cfg.id.clone(),
-                    t_s: a,
-                    reason: e.to_string(),
-                }
-            })?;
+        let fail = |e: dyncomp_dynamics::DynamicsError| SimError::Integration {
+            scenario: cfg.id.clone(),
+            t_s: a,
+            reason: e.to_string(),
+        };
+        let mut next = 0;
+        while next < outs.len() && outs[next] == a {
+            rows.push((a, y));
+            next += 1;
+        }
+        if a == b {
+            continue; // zero duration: t = 0 logged, no step
+        }
+        let mut st = Dop853::new(&mut sys, a, &y, b, &settings).map_err(fail)?;
+        while st.t() != b {
+            // Land the step on the next log time when the proposed step covers at least 3/4 of
+            // the distance to it (shortening wastes < 1/4 of a 12-evaluation step, less than the
+            // 3 evaluations of the dense output); otherwise step freely and interpolate.
+            let limit = match outs.get(next) {
+                Some(&to) if (to - st.t()) >= 0.75 * st.h_next().abs() => to,
+                _ => b,
+            };
+            st.step(&mut sys, limit).map_err(fail)?;
+            while next < outs.len() && outs[next] <= st.t() {
+                let to = outs[next];
+                rows.push((to, st.dense_at(&mut sys, to).map_err(fail)?));
+                next += 1;
+            }
+        }
+        let st = st.stats();
         stats.steps += st.steps;
         stats.rejected_steps += st.rejected;
         y = st.y_end;
@@ -784,7 +805,7 @@ fn describe_models(cfg: &ScenarioConfig) -> Vec<(String, String)> {
                 cfg.integrator.step_s
             )
         } else {
-            format!("dop853: rtol {:e}, atol {:e} m (v x1e-3/s, q x1e-7/m, w x1e-10/(m s)), dense output on the log grid, restarted at every wrench switch", cfg.integrator.rtol, cfg.integrator.atol)
+            format!("dop853: rtol {:e}, atol {:e} m (v x1e-3/s, q x1e-7/m, w x1e-10/(m s)), steps landing on log times (dense output where a step would shrink by more than 1/4), restarted at every wrench switch", cfg.integrator.rtol, cfg.integrator.atol)
         },
     );
     put(
