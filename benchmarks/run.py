@@ -21,6 +21,7 @@ from pathlib import Path
 
 from dyncomp import _core
 from dyncomp.catalogue import load_scenario, scenario_ids
+from dyncomp.catalogue.io import write_text_atomic
 from dyncomp.federates import ModelNotAvailableError, check_models
 
 MODES = ("reference", "reference-parity")
@@ -97,7 +98,7 @@ def main() -> None:
                 except ModelNotAvailableError as exc:
                     print(f"{sid} {mode}: not written: {exc}")
                     continue
-                (out / f"{sid}__{mode}.json").write_text(json.dumps(cfg))
+                write_text_atomic(out / f"{sid}__{mode}.json", json.dumps(cfg))
         return
     rows = []
     for sid in ids:
@@ -134,8 +135,7 @@ def main() -> None:
                 f"total parity / fast wall-time ratio = {tot['reference-parity'] / tot['reference']:.1f}"
             )
     if args.json:
-        with open(args.json, "w") as f:
-            json.dump(rows, f, indent=2)
+        write_text_atomic(args.json, json.dumps(rows, indent=2))
 
 
 if __name__ == "__main__":

@@ -37,16 +37,18 @@ def test_os_errors_exit_2_naming_the_path(a_file: Path, argv: list[str], capsys)
     assert err.startswith(f"dyncomp {argv[0]}: error: ") and str(a_file) in err
 
 
-def _fail_with(monkeypatch, message: str) -> None:
+def _fail_with(monkeypatch, message: str, exc_type=None) -> None:
+    exc_type = exc_type or _core.DyncompError
+
     def boom(*_a, **_k):
-        raise _core.DyncompError(message)
+        raise exc_type(message)
 
     monkeypatch.setattr(_core, "run_scenario", boom)
 
 
 def test_integration_failure_is_an_engine_error(monkeypatch, tmp_path: Path, capsys):
     msg = "scenario RUN_2: integration failed at t = 1234.5 s: step size underflow"
-    _fail_with(monkeypatch, msg)
+    _fail_with(monkeypatch, msg, _core.DyncompRunError)
     with pytest.raises(DyncompRunError) as ei:
         run_federate("RUN_2", "reference")
     print(ei.value)
@@ -64,3 +66,22 @@ def test_bad_configuration_stays_an_input_error(monkeypatch, capsys, tmp_path: P
         run_federate("RUN_2", "reference")
     assert main(["run", "RUN_2", "--out", str(tmp_path)]) == EXIT_INPUT
     assert "invalid setting integrator.step_s" in capsys.readouterr().err
+
+
+def test_engine_raises_its_run_error_on_a_real_failed_integration():
+    """A vehicle at rest at the Earth's centre (the point-mass singularity, drag and MET off): the
+    engine itself reports a failed integration as DyncompRunError (not a configuration error)."""
+    import json
+
+    from dyncomp.catalogue import load_scenario
+
+    cfg = load_scenario("RUN_2").to_engine_config("reference-parity")
+    cfg["initial_state"]["r_j2000_m"] = [0.0, 0.0, 0.0]
+    cfg["initial_state"]["v_j2000_mps"] = [0.0, 0.0, 0.0]
+    cfg["initial_state"]["attitude_reference"] = "j2000"
+    cfg["initial_state"]["rate_reference"] = "j2000"
+    cfg["atmosphere"]["model"] = "none"
+    with pytest.raises(_core.DyncompRunError) as ei:
+        _core.run_scenario(json.dumps(cfg))
+    print(ei.value)
+    assert "integration failed" in str(ei.value)

@@ -41,8 +41,10 @@ _RUN_FAILURE_MARK = ": integration failed at t = "
 def engine_error(exc: Exception) -> DyncompInputError | DyncompRunError:
     """The Python error for an error of ``dyncomp._core``: a failed integration is a
     :class:`DyncompRunError`, anything else a :class:`DyncompInputError`."""
+    from dyncomp import _core
+
     msg = str(exc)
-    if _RUN_FAILURE_MARK in msg:
+    if isinstance(exc, _core.DyncompRunError):
         return DyncompRunError(f"engine failure: {msg}")
     return DyncompInputError(msg)
 

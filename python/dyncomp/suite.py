@@ -186,6 +186,9 @@ def run_suite(
     if jeod_dir is not None:
         check_jeod_dir(jeod_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
+    # A report of an earlier run must not stand beside the logs of this one if it fails.
+    for stale in ("summary.json", "junit.xml", "report.html"):
+        (out_dir / stale).unlink(missing_ok=True)
     ids = list(scenario_ids) if scenario_ids else [s.id for s in list_scenarios()]
     plan: list[tuple[object, list[str]]] = []
     outcome = SuiteOutcome()

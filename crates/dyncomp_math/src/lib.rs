@@ -182,7 +182,11 @@ mod tests {
 
     #[test]
     fn inverse_times_matrix_is_identity() {
-        let m = [[1.02e8, -6.96e6, -5.48e6], [-6.96e6, 0.91e8, 5.90e5], [-5.48e6, 5.90e5, 1.64e8]];
+        let m = [
+            [1.02e8, -6.96e6, -5.48e6],
+            [-6.96e6, 0.91e8, 5.90e5],
+            [-5.48e6, 5.90e5, 1.64e8],
+        ];
         let p = mat_mul(&inverse(&m).unwrap(), &m);
         for i in 0..3 {
             for j in 0..3 {

@@ -13,6 +13,8 @@ mod gravity;
 mod sim;
 
 pyo3::create_exception!(_core, DyncompError, pyo3::exceptions::PyException);
+// The engine failed on a valid scenario (e.g. the integration failed); a subclass of DyncompError.
+pyo3::create_exception!(_core, DyncompRunError, DyncompError);
 
 /// Map any crate error to the Python exception `dyncomp.DyncompError` with its message.
 pub(crate) fn to_py_err<E: std::fmt::Display>(e: E) -> PyErr {
@@ -22,6 +24,7 @@ pub(crate) fn to_py_err<E: std::fmt::Display>(e: E) -> PyErr {
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("DyncompError", m.py().get_type::<DyncompError>())?;
+    m.add("DyncompRunError", m.py().get_type::<DyncompRunError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     sim::register(m)?;
     frames::register(m)?;

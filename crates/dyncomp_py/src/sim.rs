@@ -39,7 +39,12 @@ fn run_scenario<'py>(
     let t0 = std::time::Instant::now();
     let out = py
         .allow_threads(|| dyncomp_sim::run_profiled(&cfg, profile))
-        .map_err(crate::to_py_err)?;
+        .map_err(|e| match e {
+            dyncomp_sim::SimError::Integration { .. } => {
+                crate::DyncompRunError::new_err(e.to_string())
+            }
+            other => crate::to_py_err(other),
+        })?;
     let wall = t0.elapsed().as_secs_f64();
     let d = PyDict::new(py);
     let cols = PyDict::new(py);

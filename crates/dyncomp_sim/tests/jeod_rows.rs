@@ -1,13 +1,9 @@
 //! The t = 0 J2000->body matrices against JEOD's logged rows (RUN_3B, RUN_10A), and a
 //! short RUN_9A-like check of the torque schedule against JEOD's rows.
 
+use dyncomp_math::shared_path;
 use dyncomp_sim::{run, ScenarioConfig};
 use serde_json::json;
-
-const JEOD: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../../shared/reference/jeod/"
-);
 
 /// A RUN_2-like scenario (typical orbit, point-mass Earth mu 3.986004415e14, ISS, LVLH YPR
 /// [0, -11.6, 0] deg with LVLH rate) as the contract JSON.
@@ -46,7 +42,9 @@ fn typical(duration_s: f64) -> serde_json::Value {
 
 /// All data rows of a JEOD state file as (header, rows).
 fn rows(file: &str) -> (Vec<String>, Vec<Vec<f64>>) {
-    let path = format!("{JEOD}{file}");
+    let path = shared_path(&format!("reference/jeod/{file}"))
+        .display()
+        .to_string();
     let text = std::fs::read_to_string(&path)
         .unwrap_or_else(|e| panic!("JEOD reference rows missing at {path}: {e}"));
     let mut lines = text.lines();
@@ -150,12 +148,11 @@ fn run_9a_rows_rk4_parity() {
 /// plain run carries no profile.
 #[test]
 fn profiled_run_reproduces_plain_run() {
-    let field = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/data/gravity/GGM05C_8x8_truncated.gfc"
-    );
+    let field = shared_path("data/gravity/GGM05C_8x8_truncated.gfc")
+        .display()
+        .to_string();
     assert!(
-        std::path::Path::new(field).exists(),
+        std::path::Path::new(&field).exists(),
         "GGM05C 8x8 field missing at {field}"
     );
     for (method, duration) in [("dop853", 1200.0), ("rk4_parity", 120.0)] {
