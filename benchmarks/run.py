@@ -19,10 +19,10 @@ import json
 import time
 from pathlib import Path
 
-from dyncomp import _core
+from dyncomp import DyncompInputError, _core
 from dyncomp.catalogue import load_scenario, scenario_ids
 from dyncomp.catalogue.io import write_text_atomic
-from dyncomp.federates import ModelNotAvailableError, check_models
+from dyncomp.federates import check_models
 
 MODES = ("reference", "reference-parity")
 MODEL_KEYS = ("gravity", "ephemeris", "atmosphere", "earth_orientation")
@@ -95,7 +95,7 @@ def main() -> None:
                 try:
                     check_models(sc)
                     cfg = sc.to_engine_config(mode)
-                except ModelNotAvailableError as exc:
+                except DyncompInputError as exc:
                     print(f"{sid} {mode}: not written: {exc}")
                     continue
                 write_text_atomic(out / f"{sid}__{mode}.json", json.dumps(cfg))
@@ -105,7 +105,7 @@ def main() -> None:
         for mode in MODES:
             try:
                 rows.append(bench(sid, mode, args.repeat, not args.no_profile))
-            except ModelNotAvailableError as exc:
+            except DyncompInputError as exc:
                 print(f"{sid} {mode}: not run: {exc}")
     print(
         f"{'scenario':<10} {'mode':<17} {'wall [s]':>10} {'steps':>9} {'evals':>9} {'us/eval':>8}"
