@@ -184,9 +184,8 @@ pub fn met_atmosphere(inp: &MetInputs) -> Result<MetOutput, AtmosError> {
     met_atmosphere_with(inp, MetOptions::default())
 }
 
-/// MET V2.0 evaluation with explicit options (TM secs. 3.1-3.5).
-pub fn met_atmosphere_with(inp: &MetInputs, opt: MetOptions) -> Result<MetOutput, AtmosError> {
-    let z = inp.alt_geodetic_m / 1000.0;
+/// The range checks of TM table 1 (and finiteness) on every input.
+fn check_inputs(inp: &MetInputs, opt: MetOptions) -> Result<(), AtmosError> {
     let top_m = if opt.extrapolate_above_top {
         f64::INFINITY
     } else {
@@ -208,8 +207,10 @@ pub fn met_atmosphere_with(inp: &MetInputs, opt: MetOptions) -> Result<MetOutput
         GeomagneticIndex::Ap => check("ap", inp.ap, 0.0, 400.0, "(ap)")?,
         GeomagneticIndex::Kp => check("ap", inp.ap, 0.0, 9.0, "(Kp)")?,
     }
-    let lat = inp.lat_geodetic_rad.clamp(-FRAC_PI_2, FRAC_PI_2);
-    let (year, doy, day_fraction) = calendar_from_tjt(inp.tjt_utc);
+    Ok(())
+}
+
+fn check_year(year: i64) -> Result<(), AtmosError> {
     if !(1950..=2050).contains(&year) {
         return Err(AtmosError::OutOfRange {
             name: "tjt_utc (year)",
@@ -219,12 +220,135 @@ pub fn met_atmosphere_with(inp: &MetInputs, opt: MetOptions) -> Result<MetOutput
             unit: "yr",
         });
     }
+    Ok(())
+}
+
+/// The parts of one MET evaluation that depend only on the UTC day, F10.7 average, ap and
+/// the options (calendar, MET-1988 obliquity and sidereal-angle constant part, the
+/// geomagnetic and semiannual terms of T_inf, the lower-thermosphere seasonal phase;
+/// TM eqs. 21-24, 27; CR-179359), formed by the same operations as the uncached path.
+#[derive(Debug, Clone, Copy)]
+struct DayTerms {
+    year: i64,
+    doy: f64,
+    /// MET-1988 obliquity [rad] and its sine and cosine (Jeod flavour only).
+    eps: f64,
+    sin_eps: f64,
+    cos_eps: f64,
+    /// The day's part of the Greenwich mean position of the Sun [deg] (Jeod flavour only).
+    gmp0_deg: f64,
+    dt_g: f64,
+    dt_s: f64,
+    /// Seasonal phase P of the lower-thermosphere correction (TM eq. 27).
+    p_lower: f64,
+}
+
+/// The key of [`DayTerms`]: bit patterns of the inputs they depend on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct DayKey {
+    day0: u64,
+    f107_avg: u64,
+    ap: u64,
+    opt: MetOptions,
+}
+
+/// Memo of the day-dependent terms of MET (one entry: the last UTC day, F10.7 average, ap
+/// and options seen). Hold one per simulation (or thread) and pass it to
+/// [`met_atmosphere_cached`]; results are bit-identical to [`met_atmosphere_with`]
+/// whatever the cache holds. [`met_atmosphere_with`] itself uses a thread-local one.
+#[derive(Debug, Clone, Default)]
+pub struct MetCache {
+    day: Option<(DayKey, DayTerms)>,
+}
+
+impl MetCache {
+    /// An empty cache.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    fn day_terms(&mut self, inp: &MetInputs, opt: MetOptions) -> DayTerms {
+        let day0 = inp.tjt_utc.floor();
+        let key = DayKey {
+            day0: day0.to_bits(),
+            f107_avg: inp.f107_avg.to_bits(),
+            ap: inp.ap.to_bits(),
+            opt,
+        };
+        if let Some((k, d)) = self.day {
+            if k == key {
+                return d;
+            }
+        }
+        let (year, doy, _) = calendar_from_tjt(inp.tjt_utc);
+        let (eps, gmp0_deg) = met1988_day_angles(day0);
+        let (dt_g, dt_s) = exospheric_day_terms_k(inp, doy, opt);
+        let d = DayTerms {
+            year,
+            doy,
+            eps,
+            sin_eps: eps.sin(),
+            cos_eps: eps.cos(),
+            gmp0_deg,
+            dt_g,
+            dt_s,
+            p_lower: lower_seasonal_phase(doy, opt.flavor),
+        };
+        self.day = Some((key, d));
+        d
+    }
+}
+
+thread_local! {
+    static THREAD_MET_CACHE: std::cell::RefCell<MetCache> =
+        std::cell::RefCell::new(MetCache::new());
+}
+
+/// MET V2.0 evaluation with explicit options and a caller-held memo of the day-dependent
+/// terms (TM secs. 3.1-3.5); bit-identical to [`met_atmosphere_with`].
+pub fn met_atmosphere_cached(
+    cache: &mut MetCache,
+    inp: &MetInputs,
+    opt: MetOptions,
+) -> Result<MetOutput, AtmosError> {
+    check_inputs(inp, opt)?;
+    let z = inp.alt_geodetic_m / 1000.0;
+    let lat = inp.lat_geodetic_rad.clamp(-FRAC_PI_2, FRAC_PI_2);
+    let day = cache.day_terms(inp, opt);
+    check_year(day.year)?;
+    let day_fraction = inp.tjt_utc - inp.tjt_utc.floor();
     let sun = match opt.flavor {
-        MetFlavor::Jeod => solar_angles_met1988(inp.tjt_utc, doy, inp.lon_rad),
+        MetFlavor::Jeod => solar_angles_met1988_day(inp.tjt_utc, &day, inp.lon_rad),
+        MetFlavor::TmV2 => solar_angles_tm(inp.tjt_utc, day.doy, day_fraction, inp.lon_rad),
+    };
+    let t_inf = exospheric_local_k(inp, lat, &sun, opt) + day.dt_g + day.dt_s;
+    Ok(jacchia(z, lat, t_inf, &sun, opt.flavor, day.p_lower))
+}
+
+/// MET V2.0 evaluation with explicit options (TM secs. 3.1-3.5).
+pub fn met_atmosphere_with(inp: &MetInputs, opt: MetOptions) -> Result<MetOutput, AtmosError> {
+    THREAD_MET_CACHE.with(|c| met_atmosphere_cached(&mut c.borrow_mut(), inp, opt))
+}
+
+/// The MET evaluation as it was before the quadrature used precomputed node tables (TM
+/// secs. 3.1-3.5, the straightforward cell-by-cell form). Kept only so that tests can prove
+/// the fast form reproduces it bit for bit; use [`met_atmosphere_with`].
+#[doc(hidden)]
+pub fn met_atmosphere_reference_with(
+    inp: &MetInputs,
+    opt: MetOptions,
+) -> Result<MetOutput, AtmosError> {
+    check_inputs(inp, opt)?;
+    let z = inp.alt_geodetic_m / 1000.0;
+    let lat = inp.lat_geodetic_rad.clamp(-FRAC_PI_2, FRAC_PI_2);
+    let (year, doy, day_fraction) = calendar_from_tjt(inp.tjt_utc);
+    check_year(year)?;
+    let sun = match opt.flavor {
+        MetFlavor::Jeod => reference::solar_angles_met1988(inp.tjt_utc, doy, inp.lon_rad),
         MetFlavor::TmV2 => solar_angles_tm(inp.tjt_utc, doy, day_fraction, inp.lon_rad),
     };
-    let t_inf = exospheric_temperature_k(inp, lat, &sun, opt);
-    Ok(jacchia(z, lat, t_inf, &sun, opt.flavor))
+    let t_inf = reference::exospheric_temperature_k(inp, lat, &sun, opt);
+    Ok(reference::jacchia(z, lat, t_inf, &sun, opt.flavor))
 }
 
 /// Temperature profile T(z) [K] for altitude `alt_km` given T_inf (TM eqs. 11, 12, 14-18).
@@ -296,28 +420,59 @@ fn calendar_from_tjt(tjt: f64) -> (i64, f64, f64) {
     (year, doy, tjt - day0)
 }
 
-/// Solar declination and hour angle of the MET-1988 program (CR-179359), kept by JEOD:
-/// solar longitude from a two-term series in days since 1956-12-31, obliquity
-/// 23.4523 deg - 0.013 deg per Julian century from 1900, hour angle from the Greenwich
-/// mean position of the Sun (Newcomb polynomial) plus the east longitude.
-fn solar_angles_met1988(tjt: f64, doy: f64, lon_rad: f64) -> SolarAngles {
-    // The program's truncated constants, kept for parity.
-    const DEG: f64 = 0.017453293;
-    let day0 = tjt.floor();
-    let fday = tjt - day0;
+/// The MET-1988 program's truncated degree (CR-179359), kept for parity.
+const DEG_MET1988: f64 = 0.017453293;
+
+/// The day-only parts of the MET-1988 solar position (CR-179359): obliquity
+/// 23.4523 deg - 0.013 deg per Julian century from 1900 [rad], and the day's constant part
+/// of the Greenwich mean position of the Sun [deg], for the UTC day starting at TJT `day0`.
+fn met1988_day_angles(day0: f64) -> (f64, f64) {
     // Julian centuries from 1900 Jan 0.5 to the date's noon (JD_noon - 2415020) / 36525.
     let cent = (day0 + 24980.5) / 36525.0;
+    let eps = (23.4523 - 0.013 * cent) * DEG_MET1988;
+    let gmp0 = 99.6909833 + 36000.76892 * cent + 0.00038708 * cent * cent;
+    (eps, gmp0)
+}
+
+/// [`solar_angles_met1988`] with the day's terms from the cache (CR-179359).
+fn solar_angles_met1988_day(tjt: f64, day: &DayTerms, lon_rad: f64) -> SolarAngles {
+    solar_angles_met1988_parts(
+        tjt,
+        day.doy,
+        lon_rad,
+        day.eps,
+        day.sin_eps,
+        day.cos_eps,
+        day.gmp0_deg,
+    )
+}
+
+/// Solar declination and hour angle of the MET-1988 program (CR-179359), kept by JEOD:
+/// solar longitude from a two-term series in days since 1956-12-31, obliquity
+/// 23.4523 deg - 0.013 deg per Julian century from 1900 (`eps`, with its sine and cosine),
+/// hour angle from the Greenwich mean position of the Sun (Newcomb polynomial; its day part
+/// `gmp0_deg` from [`met1988_day_angles`]) plus the east longitude.
+fn solar_angles_met1988_parts(
+    tjt: f64,
+    doy: f64,
+    lon_rad: f64,
+    eps: f64,
+    sin_eps: f64,
+    cos_eps: f64,
+    gmp0_deg: f64,
+) -> SolarAngles {
+    const DEG: f64 = DEG_MET1988;
+    let day0 = tjt.floor();
+    let fday = tjt - day0;
     // Days from 1956-12-31 0h UT (TJT -4162).
     let d56 = day0 + 4162.0 + fday;
     let lam = (0.0172028 * d56 + 0.0335 * (0.017202 * (d56 - 3.0)).sin() - 1.407)
         .rem_euclid(TWO_PI_TRUNC);
-    let eps = (23.4523 - 0.013 * cent) * DEG;
-    let dec = (lam.sin() * eps.sin()).asin();
+    let dec = (lam.sin() * sin_eps).asin();
     // Right ascension in the quadrant of the ecliptic longitude.
-    let ra = (eps.cos() * lam.sin()).atan2(lam.cos()).rem_euclid(TAU);
+    let ra = (cos_eps * lam.sin()).atan2(lam.cos()).rem_euclid(TAU);
     let minutes = fday * 1440.0;
-    let gmp = (99.6909833 + 36000.76892 * cent + 0.00038708 * cent * cent + 0.250684477 * minutes)
-        .rem_euclid(360.0);
+    let gmp = (gmp0_deg + 0.250684477 * minutes).rem_euclid(360.0);
     let mut h = gmp * DEG + lon_rad - ra;
     while h > PI {
         h -= TWO_PI_TRUNC;
@@ -359,8 +514,11 @@ fn solar_angles_tm(tjt: f64, doy: f64, fday: f64, lon_rad: f64) -> SolarAngles {
 // Exospheric temperature
 // ---------------------------------------------------------------------------------------
 
-/// T_inf = T_l + dT_g + dT_s (TM eqs. 19-25).
-fn exospheric_temperature_k(inp: &MetInputs, lat: f64, sun: &SolarAngles, opt: MetOptions) -> f64 {
+// T_inf = T_l + dT_g + dT_s (TM eqs. 19-25) is formed by the caller from the two parts
+// below, in that order of addition.
+
+/// T_l, the night-time minimum with the diurnal variation (TM eqs. 19, 20).
+fn exospheric_local_k(inp: &MetInputs, lat: f64, sun: &SolarAngles, opt: MetOptions) -> f64 {
     let (f, fb) = (inp.f107, inp.f107_avg);
     // Eq. 19: night-time minimum for zero geomagnetic activity.
     let t_c = 383.0 + 3.32 * fb + 1.8 * (f - fb);
@@ -389,7 +547,13 @@ fn exospheric_temperature_k(inp: &MetInputs, lat: f64, sun: &SolarAngles, opt: M
     let a_sin = st * st * st.sqrt();
     let a_cos = ce * ce * ce.sqrt();
     let c3 = (0.5 * tau).cos().powi(3);
-    let t_l = t_c * (1.0 + 0.31 * (a_sin + c3 * (a_cos - a_sin)));
+    t_c * (1.0 + 0.31 * (a_sin + c3 * (a_cos - a_sin)))
+}
+
+/// The geomagnetic and semiannual terms dT_g, dT_s of T_inf (TM eqs. 21-24), functions of
+/// the index, the F10.7 average and the day number `doy` only.
+fn exospheric_day_terms_k(inp: &MetInputs, doy: f64, opt: MetOptions) -> (f64, f64) {
+    let fb = inp.f107_avg;
     // Eqs. 21/22: geomagnetic activity.
     let dt_g = match opt.index {
         GeomagneticIndex::Ap => inp.ap + 100.0 * (1.0 - (-0.08 * inp.ap).exp()),
@@ -405,11 +569,11 @@ fn exospheric_temperature_k(inp: &MetInputs, lat: f64, sun: &SolarAngles, opt: M
             247.6f64.to_radians(),
         ),
     };
-    let fy = sun.day_of_year / YEAR_DAYS;
+    let fy = doy / YEAR_DAYS;
     let g3 = (0.5 * (1.0 + (TAU * fy + ph1).sin())).powf(2.16);
     let ts = fy + 0.1145 * (g3 - 0.5);
     let dt_s = 2.41 + fb * (0.349 + 0.206 * (TAU * ts + ph2).sin()) * (2.0 * TAU * ts + ph3).sin();
-    t_l + dt_g + dt_s
+    (dt_g, dt_s)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -421,7 +585,9 @@ fn inflection_temperature_k(t_inf: f64) -> f64 {
     444.3807 + 0.02385 * t_inf - 392.8292 * (-0.0021357 * t_inf).exp()
 }
 
-/// Temperature profile parameters for one T_inf (TM eqs. 11, 14-18).
+/// Temperature profile parameters for one T_inf (TM eqs. 11, 14-18), with the per-call
+/// factors of the profile formed once (the same operations, in the same order, as forming
+/// them inside every `temp` call: the results are bit-identical).
 #[derive(Clone, Copy)]
 struct Profile {
     t_inf: f64,
@@ -429,6 +595,14 @@ struct Profile {
     t_x: f64,
     /// G_x / (T_x - T90) = 1.9/35 per km (eq. 14); JEOD rounds it to 0.054285714.
     k1: f64,
+    /// G_x = k1 (T_x - T90), the gradient at z_x (eq. 14).
+    g_x: f64,
+    /// 1.7 (T_x - T90) / 35^3, the cubic coefficient below z_x (eqs. 12, 15).
+    c3: f64,
+    /// 0.8 (T_x - T90) / 35^4, the quartic coefficient below z_x (eqs. 12, 16).
+    c4: f64,
+    /// 2 (T_inf - T_x) / pi, the arctangent amplitude above z_x (eq. 18).
+    a: f64,
 }
 
 impl Profile {
@@ -437,15 +611,46 @@ impl Profile {
             MetFlavor::Jeod => 0.054285714,
             MetFlavor::TmV2 => 1.9 / 35.0,
         };
+        let t_x = inflection_temperature_k(t_inf);
+        let dtx = t_x - T90;
         Profile {
             t_inf,
-            t_x: inflection_temperature_k(t_inf),
+            t_x,
             k1,
+            g_x: k1 * dtx,
+            c3: 1.7 * dtx / 42875.0,
+            c4: 0.8 * dtx / 1_500_625.0,
+            a: 2.0 * (t_inf - t_x) / PI,
         }
     }
 
     /// T(z): quartic below 125 km (TM eqs. 12, 14-17), arctangent above (TM eq. 18).
+    #[inline]
     fn temp(&self, z: f64) -> f64 {
+        let dz = z - ZX;
+        if dz <= 0.0 {
+            self.temp_below(dz, dz * dz)
+        } else {
+            self.temp_above(dz, height_factor(dz))
+        }
+    }
+
+    /// T at `dz = z - z_x <= 0` given `dz2 = dz * dz` (TM eqs. 12, 14-17).
+    #[inline]
+    fn temp_below(&self, dz: f64, dz2: f64) -> f64 {
+        self.t_x + self.g_x * dz - self.c3 * dz2 * dz - self.c4 * dz2 * dz2
+    }
+
+    /// T at `dz = z - z_x > 0` given `w = height_factor(dz)` (TM eq. 18).
+    #[inline]
+    fn temp_above(&self, dz: f64, w: f64) -> f64 {
+        let arg = self.g_x * dz * w;
+        self.t_x + self.a * arg.atan2(self.a)
+    }
+
+    /// T(z) in the original form, every factor formed inside the call (TM eqs. 12, 14-18);
+    /// the reference that [`Profile::temp`] reproduces bit for bit.
+    fn temp_reference(&self, z: f64) -> f64 {
         let dz = z - ZX;
         let dtx = self.t_x - T90;
         let g_x = self.k1 * dtx; // eq. 14, the gradient at z_x
@@ -460,6 +665,12 @@ impl Profile {
             self.t_x + a * arg.atan2(a)
         }
     }
+}
+
+/// The altitude factor 1 + 4.5e-6 dz^2.5 of the arctangent profile (TM eq. 18), dz in km.
+#[inline]
+fn height_factor(dz: f64) -> f64 {
+    1.0 + 4.5e-6 * dz * dz * dz.sqrt()
 }
 
 /// Mean molecular mass between 90 and 105 km (TM eq. 7).
@@ -478,47 +689,152 @@ fn gravity_mps2(z: f64) -> f64 {
     G0 / (r * r)
 }
 
-/// Integral of [M(z)] g(z)/T(z) dz' from cell boundary `CELL_Z[k0]` to `z_end` by the MET
-/// program's cell-wise Gauss-Legendre quadrature (TM sec. 3.1.1), in kg kmol^-1 m s^-2 K^-1 km.
-fn integrate_g_over_t(k0: usize, z_end: f64, prof: &Profile, with_m: bool) -> f64 {
-    let f = |z: f64| {
-        let v = gravity_mps2(z) / prof.temp(z);
-        if with_m {
-            v * mol_weight_low(z)
-        } else {
-            v
+/// Number of quadrature cells.
+const N_CELLS: usize = 8;
+
+/// Abscissae of cell `k` over [lo, hi] in the order the cell sum uses them: pairs
+/// (mid - h x_i, mid + h x_i), preceded by the midpoint for the 5-point rule (TM sec. 3.1.1).
+#[inline]
+fn cell_nodes(k: usize, lo: f64, hi: f64) -> (f64, [f64; 6], usize) {
+    let h = 0.5 * (hi - lo);
+    let mid = lo + h;
+    let mut z = [0.0; 6];
+    let n = match CELL_N[k] {
+        4 => {
+            for (i, x) in GL4_X.iter().enumerate() {
+                z[2 * i] = mid - h * x;
+                z[2 * i + 1] = mid + h * x;
+            }
+            4
+        }
+        5 => {
+            z[0] = mid;
+            for (i, x) in GL5_X[1..].iter().enumerate() {
+                z[1 + 2 * i] = mid - h * x;
+                z[2 + 2 * i] = mid + h * x;
+            }
+            5
+        }
+        _ => {
+            for (i, x) in GL6_X.iter().enumerate() {
+                z[2 * i] = mid - h * x;
+                z[2 * i + 1] = mid + h * x;
+            }
+            6
         }
     };
-    let mut total = 0.0;
-    let mut k = k0;
-    while k < 8 && CELL_Z[k] < z_end {
-        let lo = CELL_Z[k];
-        let hi = z_end.min(CELL_Z[k + 1]);
-        let h = 0.5 * (hi - lo);
-        let mid = lo + h;
-        let mut s = 0.0;
-        match CELL_N[k] {
-            4 => {
-                for (x, w) in GL4_X.iter().zip(GL4_W.iter()) {
-                    s += w * (f(mid - h * x) + f(mid + h * x));
-                }
-            }
-            5 => {
-                s += GL5_W[0] * f(mid);
-                for (x, w) in GL5_X[1..].iter().zip(GL5_W[1..].iter()) {
-                    s += w * (f(mid - h * x) + f(mid + h * x));
-                }
-            }
-            _ => {
-                for (x, w) in GL6_X.iter().zip(GL6_W.iter()) {
-                    s += w * (f(mid - h * x) + f(mid + h * x));
-                }
+    (h, z, n)
+}
+
+/// Gauss-Legendre sum h * sum_i w_i (f(mid - h x_i) + f(mid + h x_i)) of cell `k` from the
+/// integrand at the nodes of [`cell_nodes`] (TM sec. 3.1.1).
+#[inline]
+fn cell_sum(k: usize, h: f64, f: &[f64; 6]) -> f64 {
+    let mut s = 0.0;
+    match CELL_N[k] {
+        4 => {
+            for (i, w) in GL4_W.iter().enumerate() {
+                s += w * (f[2 * i] + f[2 * i + 1]);
             }
         }
-        total += h * s;
+        5 => {
+            s += GL5_W[0] * f[0];
+            for (i, w) in GL5_W[1..].iter().enumerate() {
+                s += w * (f[1 + 2 * i] + f[2 + 2 * i]);
+            }
+        }
+        _ => {
+            for (i, w) in GL6_W.iter().enumerate() {
+                s += w * (f[2 * i] + f[2 * i + 1]);
+            }
+        }
+    }
+    h * s
+}
+
+/// The T_inf-independent factors of the integrand at the nodes of every full cell: gravity
+/// (TM eq. 10), M(z) (eq. 7, used in cell 0 only), dz = z - z_x with dz^2 (below z_x) or the
+/// factor of eq. 18 (above). Formed once per process by the same operations as at run time.
+struct NodeTable {
+    h: [f64; N_CELLS],
+    g: [[f64; 6]; N_CELLS],
+    m: [[f64; 6]; N_CELLS],
+    dz: [[f64; 6]; N_CELLS],
+    /// dz^2 where dz <= 0, else `height_factor(dz)`.
+    aux: [[f64; 6]; N_CELLS],
+}
+
+static NODE_TABLE: std::sync::LazyLock<NodeTable> = std::sync::LazyLock::new(|| {
+    let mut t = NodeTable {
+        h: [0.0; N_CELLS],
+        g: [[0.0; 6]; N_CELLS],
+        m: [[0.0; 6]; N_CELLS],
+        dz: [[0.0; 6]; N_CELLS],
+        aux: [[0.0; 6]; N_CELLS],
+    };
+    for k in 0..N_CELLS {
+        let (h, z, n) = cell_nodes(k, CELL_Z[k], CELL_Z[k + 1]);
+        t.h[k] = h;
+        for i in 0..n {
+            let dz = z[i] - ZX;
+            t.g[k][i] = gravity_mps2(z[i]);
+            t.m[k][i] = mol_weight_low(z[i]);
+            t.dz[k][i] = dz;
+            t.aux[k][i] = if dz <= 0.0 {
+                dz * dz
+            } else {
+                height_factor(dz)
+            };
+        }
+    }
+    t
+});
+
+/// Integral of [M(z)] g(z)/T(z) dz' over cell `k` up to `z_end` (the whole cell when
+/// `z_end >= CELL_Z[k + 1]`, from the node table), TM sec. 3.1.1.
+#[inline]
+fn cell_integral(k: usize, z_end: f64, prof: &Profile, with_m: bool) -> f64 {
+    let mut f = [0.0; 6];
+    if z_end >= CELL_Z[k + 1] {
+        let t = &*NODE_TABLE;
+        let n = CELL_N[k] as usize;
+        for i in 0..n {
+            let dz = t.dz[k][i];
+            let temp = if dz <= 0.0 {
+                prof.temp_below(dz, t.aux[k][i])
+            } else {
+                prof.temp_above(dz, t.aux[k][i])
+            };
+            let v = t.g[k][i] / temp;
+            f[i] = if with_m { v * t.m[k][i] } else { v };
+        }
+        cell_sum(k, t.h[k], &f)
+    } else {
+        let (h, z, n) = cell_nodes(k, CELL_Z[k], z_end);
+        for i in 0..n {
+            let v = gravity_mps2(z[i]) / prof.temp(z[i]);
+            f[i] = if with_m { v * mol_weight_low(z[i]) } else { v };
+        }
+        cell_sum(k, h, &f)
+    }
+}
+
+/// The diffusion integrals of g/T from 105 km and, when `z_end > 500 km`, from 500 km to
+/// `z_end` (TM eqs. 5, 6), each summed cell by cell in altitude order from cell values
+/// computed once: (from 105 km, from 500 km).
+fn diffusion_integrals(z_end: f64, prof: &Profile) -> (f64, f64) {
+    let mut from_105 = 0.0;
+    let mut from_500 = 0.0;
+    let mut k = 1;
+    while k < N_CELLS && CELL_Z[k] < z_end {
+        let c = cell_integral(k, z_end, prof, false);
+        from_105 += c;
+        if k >= 6 {
+            from_500 += c;
+        }
         k += 1;
     }
-    total
+    (from_105, from_500)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -527,7 +843,24 @@ fn integrate_g_over_t(k0: usize, z_end: f64, prof: &Profile, with_m: bool) -> f6
 
 /// Barometric (90-105 km) and diffusion (above 105 km, H above 500 km) integration and the
 /// seasonal-latitudinal corrections (TM eqs. 1-10, 26-31, 41-45).
-fn jacchia(z: f64, lat: f64, t_inf: f64, sun: &SolarAngles, flavor: MetFlavor) -> MetOutput {
+/// Seasonal phase P of the lower-thermosphere correction (TM eq. 27; JEOD's phase 1.72).
+fn lower_seasonal_phase(doy: f64, flavor: MetFlavor) -> f64 {
+    if flavor == MetFlavor::Jeod {
+        (TAU * doy / YEAR_DAYS + 1.72).sin()
+    } else {
+        (TAU * (doy + 100.0) / YEAR_DAYS).sin()
+    }
+}
+
+/// `p_lower` is [`lower_seasonal_phase`] of the day.
+fn jacchia(
+    z: f64,
+    lat: f64,
+    t_inf: f64,
+    sun: &SolarAngles,
+    flavor: MetFlavor,
+    p_lower: f64,
+) -> MetOutput {
     let jeod = flavor == MetFlavor::Jeod;
     let prof = Profile::new(t_inf, flavor);
     let t_z = prof.temp(z);
@@ -536,7 +869,7 @@ fn jacchia(z: f64, lat: f64, t_inf: f64, sun: &SolarAngles, flavor: MetFlavor) -
     let z1 = z.min(105.0);
     let t1 = prof.temp(z1);
     let m1 = mol_weight_low(z1);
-    let i1 = integrate_g_over_t(0, z1, &prof, true) * 1000.0 / R_GAS;
+    let i1 = cell_integral(0, z1, &prof, true) * 1000.0 / R_GAS;
     let rho1 = RHO_T_OVER_M_90 * m1 / t1 * (-i1).exp();
 
     // Partition functions at z1 (eqs. 2-4).
@@ -557,7 +890,8 @@ fn jacchia(z: f64, lat: f64, t_inf: f64, sun: &SolarAngles, flavor: MetFlavor) -
     let mut m_mean = m1;
     if z > 105.0 {
         // Diffusion equation from 105 km (eq. 5).
-        let i2 = integrate_g_over_t(1, z, &prof, false) * 1000.0 / R_GAS;
+        let (sum_105, sum_500) = diffusion_integrals(z, &prof);
+        let i2 = sum_105 * 1000.0 / R_GAS;
         let ratio = t1 / t_z;
         for (k, nk) in n.iter_mut().enumerate().take(5) {
             *nk *= ratio * (-SPECIES_M[k] * i2).exp();
@@ -568,7 +902,7 @@ fn jacchia(z: f64, lat: f64, t_inf: f64, sun: &SolarAngles, flavor: MetFlavor) -
             let t500 = prof.temp(500.0);
             let lt = if jeod { t500 } else { t_inf }.log10();
             let n500 = 10f64.powf(79.13 - 39.40 * lt + 5.5 * lt * lt); // cm^-3 -> m^-3: +6
-            let i3 = integrate_g_over_t(6, z, &prof, false) * 1000.0 / R_GAS;
+            let i3 = sum_500 * 1000.0 / R_GAS;
             n[5] = n500 * (t500 / t_z) * (-SPECIES_M[5] * i3).exp();
         }
         if jeod {
@@ -591,11 +925,7 @@ fn jacchia(z: f64, lat: f64, t_inf: f64, sun: &SolarAngles, flavor: MetFlavor) -
         // Lower-thermosphere seasonal-latitudinal variation (eqs. 26-28); density only.
         let dz = z - 90.0;
         let s = 0.014 * dz * (-0.0013 * dz * dz).exp();
-        let p = if jeod {
-            (TAU * sun.day_of_year / YEAR_DAYS + 1.72).sin()
-        } else {
-            (TAU * (sun.day_of_year + 100.0) / YEAR_DAYS).sin()
-        };
+        let p = p_lower;
         let sl = lat.sin();
         let mut dlog = s * p * sl * sl;
         if lat < 0.0 {
@@ -662,6 +992,299 @@ fn jacchia(z: f64, lat: f64, t_inf: f64, sun: &SolarAngles, flavor: MetFlavor) -
         cp: gamma * cv,
         cv,
         sun: *sun,
+    }
+}
+
+/// The barometric/diffusion part as it was before the node tables (a straightforward
+/// cell-by-cell quadrature, T(z) with every factor formed per call): the reference that the
+/// fast form must reproduce bit for bit (tests/met_reference.rs).
+mod reference {
+    use super::*;
+
+    /// Solar declination and hour angle of the MET-1988 program (CR-179359), kept by JEOD:
+    /// solar longitude from a two-term series in days since 1956-12-31, obliquity
+    /// 23.4523 deg - 0.013 deg per Julian century from 1900, hour angle from the Greenwich
+    /// mean position of the Sun (Newcomb polynomial) plus the east longitude.
+    pub(super) fn solar_angles_met1988(tjt: f64, doy: f64, lon_rad: f64) -> SolarAngles {
+        // The program's truncated constants, kept for parity.
+        const DEG: f64 = 0.017453293;
+        let day0 = tjt.floor();
+        let fday = tjt - day0;
+        // Julian centuries from 1900 Jan 0.5 to the date's noon (JD_noon - 2415020) / 36525.
+        let cent = (day0 + 24980.5) / 36525.0;
+        // Days from 1956-12-31 0h UT (TJT -4162).
+        let d56 = day0 + 4162.0 + fday;
+        let lam = (0.0172028 * d56 + 0.0335 * (0.017202 * (d56 - 3.0)).sin() - 1.407)
+            .rem_euclid(TWO_PI_TRUNC);
+        let eps = (23.4523 - 0.013 * cent) * DEG;
+        let dec = (lam.sin() * eps.sin()).asin();
+        // Right ascension in the quadrant of the ecliptic longitude.
+        let ra = (eps.cos() * lam.sin()).atan2(lam.cos()).rem_euclid(TAU);
+        let minutes = fday * 1440.0;
+        let gmp =
+            (99.6909833 + 36000.76892 * cent + 0.00038708 * cent * cent + 0.250684477 * minutes)
+                .rem_euclid(360.0);
+        let mut h = gmp * DEG + lon_rad - ra;
+        while h > PI {
+            h -= TWO_PI_TRUNC;
+        }
+        while h < -PI {
+            h += TWO_PI_TRUNC;
+        }
+        SolarAngles {
+            declination_rad: dec,
+            hour_angle_rad: h,
+            obliquity_rad: eps,
+            day_of_year: doy,
+        }
+    }
+
+    /// T_inf = T_l + dT_g + dT_s (TM eqs. 19-25).
+    pub(super) fn exospheric_temperature_k(
+        inp: &MetInputs,
+        lat: f64,
+        sun: &SolarAngles,
+        opt: MetOptions,
+    ) -> f64 {
+        let (f, fb) = (inp.f107, inp.f107_avg);
+        // Eq. 19: night-time minimum for zero geomagnetic activity.
+        let t_c = 383.0 + 3.32 * fb + 1.8 * (f - fb);
+        // Eq. 20: diurnal variation; R = 0.31, m = 2.5, n = 3; beta, p, gamma in rad.
+        let (beta, p, gamma, two_pi) = match opt.flavor {
+            MetFlavor::Jeod => (-0.6457718, 0.1047198, 0.7504916, TWO_PI_TRUNC),
+            MetFlavor::TmV2 => (
+                -37f64.to_radians(),
+                6f64.to_radians(),
+                43f64.to_radians(),
+                TAU,
+            ),
+        };
+        let dec = sun.declination_rad;
+        let h = sun.hour_angle_rad;
+        let eta = 0.5 * (lat - dec).abs();
+        let theta = 0.5 * (lat + dec).abs();
+        let mut tau = h + beta + p * (h + gamma).sin();
+        if tau > PI {
+            tau -= two_pi;
+        } else if tau < -PI {
+            tau += two_pi;
+        }
+        let st = theta.sin();
+        let ce = eta.cos();
+        let a_sin = st * st * st.sqrt();
+        let a_cos = ce * ce * ce.sqrt();
+        let c3 = (0.5 * tau).cos().powi(3);
+        let t_l = t_c * (1.0 + 0.31 * (a_sin + c3 * (a_cos - a_sin)));
+        // Eqs. 21/22: geomagnetic activity.
+        let dt_g = match opt.index {
+            GeomagneticIndex::Ap => inp.ap + 100.0 * (1.0 - (-0.08 * inp.ap).exp()),
+            GeomagneticIndex::Kp => 28.0 * inp.ap + 0.03 * inp.ap.exp(),
+        };
+        // Eqs. 23/24: semiannual variation; d = day number of the year (as the TM program and
+        // JEOD use it; the TM sample of sec. 4.3 is reproduced with d = 20 on January 20).
+        let (ph1, ph2, ph3) = match opt.flavor {
+            MetFlavor::Jeod => (5.974262, 3.9531708, 4.3214352),
+            MetFlavor::TmV2 => (
+                342.3f64.to_radians(),
+                226.5f64.to_radians(),
+                247.6f64.to_radians(),
+            ),
+        };
+        let fy = sun.day_of_year / YEAR_DAYS;
+        let g3 = (0.5 * (1.0 + (TAU * fy + ph1).sin())).powf(2.16);
+        let ts = fy + 0.1145 * (g3 - 0.5);
+        let dt_s =
+            2.41 + fb * (0.349 + 0.206 * (TAU * ts + ph2).sin()) * (2.0 * TAU * ts + ph3).sin();
+        t_l + dt_g + dt_s
+    }
+
+    /// Integral of [M(z)] g(z)/T(z) dz' from cell boundary `CELL_Z[k0]` to `z_end` by the MET
+    /// program's cell-wise Gauss-Legendre quadrature (TM sec. 3.1.1), in kg kmol^-1 m s^-2 K^-1 km.
+    fn integrate_g_over_t(k0: usize, z_end: f64, prof: &Profile, with_m: bool) -> f64 {
+        let f = |z: f64| {
+            let v = gravity_mps2(z) / prof.temp_reference(z);
+            if with_m {
+                v * mol_weight_low(z)
+            } else {
+                v
+            }
+        };
+        let mut total = 0.0;
+        let mut k = k0;
+        while k < 8 && CELL_Z[k] < z_end {
+            let lo = CELL_Z[k];
+            let hi = z_end.min(CELL_Z[k + 1]);
+            let h = 0.5 * (hi - lo);
+            let mid = lo + h;
+            let mut s = 0.0;
+            match CELL_N[k] {
+                4 => {
+                    for (x, w) in GL4_X.iter().zip(GL4_W.iter()) {
+                        s += w * (f(mid - h * x) + f(mid + h * x));
+                    }
+                }
+                5 => {
+                    s += GL5_W[0] * f(mid);
+                    for (x, w) in GL5_X[1..].iter().zip(GL5_W[1..].iter()) {
+                        s += w * (f(mid - h * x) + f(mid + h * x));
+                    }
+                }
+                _ => {
+                    for (x, w) in GL6_X.iter().zip(GL6_W.iter()) {
+                        s += w * (f(mid - h * x) + f(mid + h * x));
+                    }
+                }
+            }
+            total += h * s;
+            k += 1;
+        }
+        total
+    }
+
+    /// Barometric (90-105 km) and diffusion (above 105 km, H above 500 km) integration and the
+    /// seasonal-latitudinal corrections (TM eqs. 1-10, 26-31, 41-45).
+    pub(super) fn jacchia(
+        z: f64,
+        lat: f64,
+        t_inf: f64,
+        sun: &SolarAngles,
+        flavor: MetFlavor,
+    ) -> MetOutput {
+        let jeod = flavor == MetFlavor::Jeod;
+        let prof = Profile::new(t_inf, flavor);
+        let t_z = prof.temp_reference(z);
+
+        // Barometric equation to min(z, 105 km) (eq. 1), km -> m in the exponent.
+        let z1 = z.min(105.0);
+        let t1 = prof.temp_reference(z1);
+        let m1 = mol_weight_low(z1);
+        let i1 = integrate_g_over_t(0, z1, &prof, true) * 1000.0 / R_GAS;
+        let rho1 = RHO_T_OVER_M_90 * m1 / t1 * (-i1).exp();
+
+        // Partition functions at z1 (eqs. 2-4).
+        let q_ar = if jeod { 0.0093432 } else { 0.009343 };
+        let nd = AVOGADRO * rho1;
+        let nominal = nd / M_SEA_LEVEL;
+        let actual = nd / m1;
+        let mut n = [
+            Q_N2 * nominal,
+            actual * (m1 / M_SEA_LEVEL * (1.0 + Q_O2) - 1.0),
+            2.0 * actual * (1.0 - m1 / M_SEA_LEVEL),
+            q_ar * nominal,
+            Q_HE * nominal,
+            if jeod { 1.0 } else { 1.0e6 }, // H "negligible" below 500 km
+        ];
+
+        let mut rho = rho1;
+        let mut m_mean = m1;
+        if z > 105.0 {
+            // Diffusion equation from 105 km (eq. 5).
+            let i2 = integrate_g_over_t(1, z, &prof, false) * 1000.0 / R_GAS;
+            let ratio = t1 / t_z;
+            for (k, nk) in n.iter_mut().enumerate().take(5) {
+                *nk *= ratio * (-SPECIES_M[k] * i2).exp();
+            }
+            n[4] *= ratio.powf(ALPHA_HE);
+            if z > 500.0 {
+                // Hydrogen from 500 km (eq. 6): JEOD and the program use T(500 km), the TM text T_inf.
+                let t500 = prof.temp_reference(500.0);
+                let lt = if jeod { t500 } else { t_inf }.log10();
+                let n500 = 10f64.powf(79.13 - 39.40 * lt + 5.5 * lt * lt); // cm^-3 -> m^-3: +6
+                let i3 = integrate_g_over_t(6, z, &prof, false) * 1000.0 / R_GAS;
+                n[5] = n500 * (t500 / t_z) * (-SPECIES_M[5] * i3).exp();
+            }
+            if jeod {
+                for nk in n.iter_mut() {
+                    *nk = nk.max(1.0);
+                }
+            }
+            // Eqs. 8, 9.
+            let mut mass = 0.0;
+            let mut count = 0.0;
+            for k in 0..6 {
+                mass += SPECIES_M[k] * n[k];
+                count += n[k];
+            }
+            rho = mass / AVOGADRO;
+            m_mean = mass / count;
+        }
+
+        if z <= 170.0 {
+            // Lower-thermosphere seasonal-latitudinal variation (eqs. 26-28); density only.
+            let dz = z - 90.0;
+            let s = 0.014 * dz * (-0.0013 * dz * dz).exp();
+            let p = if jeod {
+                (TAU * sun.day_of_year / YEAR_DAYS + 1.72).sin()
+            } else {
+                (TAU * (sun.day_of_year + 100.0) / YEAR_DAYS).sin()
+            };
+            let sl = lat.sin();
+            let mut dlog = s * p * sl * sl;
+            if lat < 0.0 {
+                dlog = -dlog;
+            }
+            rho *= 10f64.powf(dlog);
+        } else if z > Z_FAIR {
+            // He seasonal-latitudinal variation (eq. 29), faired in log between 440 and 500 km
+            // (eqs. 30-31).
+            let (eps, s3, m_he) = if jeod {
+                (0.4091, 0.35355, 6.646e-27)
+            } else {
+                (
+                    sun.obliquity_rad,
+                    FRAC_PI_4.sin().powi(3),
+                    SPECIES_M[4] / AVOGADRO,
+                )
+            };
+            let a = (0.65 * sun.declination_rad / eps).abs();
+            let mut b = 0.5 * lat;
+            if sun.declination_rad < 0.0 {
+                b = -b;
+            }
+            let dlog_he = a * ((FRAC_PI_4 - b).sin().powi(3) - s3);
+            let he2 = n[4] * 10f64.powf(dlog_he);
+            let rho2 = rho + m_he * (he2 - n[4]);
+            if z >= 500.0 {
+                rho = rho2;
+                n[4] = he2;
+            } else {
+                let c = ((z - Z_FAIR) * (FRAC_PI_2 / (500.0 - Z_FAIR)))
+                    .cos()
+                    .powi(2);
+                rho = rho2 * (rho / rho2).powf(c);
+                n[4] = he2 * (n[4] / he2).powf(c);
+            }
+        }
+
+        // Thermodynamic quantities (eqs. 41-45); M as computed before the corrections, as in the
+        // MET program.
+        let g = gravity_mps2(z);
+        let p = rho * R_GAS * t_z / m_mean;
+        let hp = p / (rho * g);
+        let mono = n[2] + n[3] + n[4] + n[5];
+        let di = n[0] + n[1];
+        let gamma = (1.67 * mono + 1.4 * di) / (mono + di);
+        let cv = hp * g / ((gamma - 1.0) * t_z);
+        MetOutput {
+            density_kgpm3: rho,
+            log10_density: rho.log10(),
+            temperature_k: t_z,
+            exospheric_temp_k: t_inf,
+            mean_molecular_weight: m_mean,
+            pressure_pa: p,
+            n_n2_m3: n[0],
+            n_o2_m3: n[1],
+            n_o_m3: n[2],
+            n_ar_m3: n[3],
+            n_he_m3: n[4],
+            n_h_m3: n[5],
+            gravity_mps2: g,
+            ratio_specific_heats: gamma,
+            pressure_scale_height_m: hp,
+            cp: gamma * cv,
+            cv,
+            sun: *sun,
+        }
     }
 }
 
