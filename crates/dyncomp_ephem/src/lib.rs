@@ -43,8 +43,9 @@ pub enum EphemError {
     #[error("DE405 constants file {path} lacks the constant '{name}'")]
     MissingConstant { path: PathBuf, name: String },
     #[error(
-        "Julian date (TT) {jd} is outside the span of the DE405 files: JD {start} to {end} \
-         (1599-12-09 to 2201-02-20)"
+        "Julian date (TT) {jd} is outside the span of the DE405 data loaded: JD {start} to {end} \
+         (the package files cover 1599-12-09 to 2201-02-20; a span loaded with \
+         De405::from_dir_span covers only the requested dates, widen it or use De405::from_dir)"
     )]
     OutOfRange { jd: f64, start: f64, end: f64 },
 }
@@ -112,6 +113,24 @@ fn chebyshev_parts(c: &[f64], t: f64) -> (f64, f64, f64) {
     (c[0], t * b1 - b2, b1 + t * d1 - d2)
 }
 
+/// Clenshaw's value recurrence alone, split as (c_0, sum_{k>=1} c_k T_k(t)) (Clenshaw 1955);
+/// the same operations as the value part of [`chebyshev_parts`], so the same bits.
+#[inline]
+fn chebyshev_value_parts(c: &[f64], t: f64) -> (f64, f64) {
+    let n = c.len();
+    if n == 0 {
+        return (0.0, 0.0);
+    }
+    let two_t = 2.0 * t;
+    let (mut b1, mut b2) = (0.0f64, 0.0f64);
+    for k in (1..n).rev() {
+        let b0 = c[k] + two_t * b1 - b2;
+        b2 = b1;
+        b1 = b0;
+    }
+    (c[0], t * b1 - b2)
+}
+
 /// Error-free sum: (s, e) with s = fl(a + b) and s + e = a + b exactly (Knuth, TAOCP 2,
 /// sec. 4.2.2, Theorem B).
 #[inline]
@@ -144,31 +163,64 @@ fn km_dd_to_m(hi: f64, lo: f64) -> f64 {
     p + (e + lo * M_PER_KM)
 }
 
-/// Chebyshev coefficients of one body: `[n_sets][3][n_coeffs]`, C order, km. Shared, so
-/// that cloning a [`De405`] is cheap.
+/// Chebyshev coefficients of granules `first_set ..` of one body: `[n][3][n_coeffs]`,
+/// C order, km. Shared, so that cloning a [`De405`] is cheap.
 #[derive(Debug, Clone)]
 struct ChebBody {
     coeffs: Arc<[f64]>,
+    /// Number of granules in the file (the whole span).
     n_sets: usize,
+    /// Index in the file of the first granule held.
+    first_set: usize,
+    /// Number of granules held.
+    n_held: usize,
     n_coeffs: usize,
     days_per_set: f64,
 }
 
 impl ChebBody {
-    fn load(dir: &Path, body: De405Body, span_days: f64) -> Result<Self, EphemError> {
+    /// Load the granules covering `[x_lo, x_hi]` days after the file's start (all of them
+    /// when `None`); `span_days` is the file's whole span.
+    fn load(
+        dir: &Path,
+        body: De405Body,
+        span_days: f64,
+        window_days: Option<(f64, f64)>,
+    ) -> Result<Self, EphemError> {
         let path = dir.join(body.file_name());
-        let a = npy::read_f64_array(&path)?;
         let bad = |reason: String| EphemError::Format {
             path: path.clone(),
             reason,
         };
-        if a.shape.len() != 3 || a.shape[1] != 3 || a.shape[0] == 0 || a.shape[2] == 0 {
-            return Err(bad(format!(
-                "expected coefficients of shape (n_sets, 3, n_coeffs), found {:?}",
-                a.shape
-            )));
-        }
-        let (n_sets, n_coeffs) = (a.shape[0], a.shape[2]);
+        let check_shape = |shape: &[usize]| {
+            if shape.len() != 3 || shape[1] != 3 || shape[0] == 0 || shape[2] == 0 {
+                Err(bad(format!(
+                    "expected coefficients of shape (n_sets, 3, n_coeffs), found {shape:?}"
+                )))
+            } else {
+                Ok(())
+            }
+        };
+        let (a, n_sets, first_set) = match window_days {
+            None => {
+                let a = npy::read_f64_array(&path)?;
+                check_shape(&a.shape)?;
+                let n = a.shape[0];
+                (a, n, 0)
+            }
+            Some((x_lo, x_hi)) => {
+                let shape = npy::read_f64_shape(&path)?;
+                check_shape(&shape)?;
+                let n_sets = shape[0];
+                let dps = span_days / n_sets as f64;
+                // The granules whose index `state_km` computes for x in [x_lo, x_hi].
+                let row = |x: f64| ((x / dps).floor().max(0.0) as usize).min(n_sets - 1);
+                let (first, last) = (row(x_lo), row(x_hi));
+                let (a, _) = npy::read_f64_rows(&path, first, last - first + 1)?;
+                (a, n_sets, first)
+            }
+        };
+        let n_coeffs = a.shape[2];
         if n_coeffs > MAX_COEFFS {
             return Err(bad(format!(
                 "{n_coeffs} coefficients per component exceeds the supported {MAX_COEFFS}"
@@ -185,20 +237,27 @@ impl ChebBody {
             )));
         }
         Ok(ChebBody {
+            n_held: a.shape[0],
             coeffs: a.data.into(),
             n_sets,
+            first_set,
             n_coeffs,
             days_per_set,
         })
     }
 
-    /// Position [km] as a double-double (hi, lo) and velocity [km/day] at `d + lo` days
-    /// after the start of the span, with `d + lo` in the span (checked by the caller).
-    /// The granule is picked with the rounded sum `x = d + lo`; the offset into it is
-    /// formed as `(d - start) + lo`, which keeps the time resolution of the small part
-    /// (~1e-15 day) instead of that of `x`.
+    /// Days after the file's start covered by the granules held: [lo, hi].
+    fn held_days(&self) -> (f64, f64) {
+        (
+            self.first_set as f64 * self.days_per_set,
+            (self.first_set + self.n_held) as f64 * self.days_per_set,
+        )
+    }
+
+    /// Granule index (among those held) of the date `x_days`, and the normalised time in it
+    /// (see [`ChebBody::state_km`]).
     #[inline]
-    fn state_km(&self, d_days: f64, lo_days: f64, x_days: f64) -> (Vec3, Vec3, Vec3) {
+    fn granule(&self, d_days: f64, lo_days: f64, x_days: f64) -> (usize, f64) {
         let mut idx = (x_days / self.days_per_set).floor() as usize;
         if idx >= self.n_sets {
             // x == span exactly: the end of the last granule.
@@ -208,8 +267,40 @@ impl ChebBody {
         let offset = (d_days - idx as f64 * self.days_per_set) + lo_days;
         // Normalised time on the granule, t in [-1, 1].
         let t = 2.0 * offset / self.days_per_set - 1.0;
+        // The caller's span check keeps idx among the granules held; clamp regardless.
+        let local = idx
+            .saturating_sub(self.first_set)
+            .min(self.n_held.saturating_sub(1));
+        (local, t)
+    }
+
+    /// Position [km] as a double-double (hi, lo) at `d + lo` days after the start of the
+    /// span (as [`ChebBody::state_km`], without the velocity: Clenshaw's value recurrence
+    /// only, bit-identical positions).
+    #[inline]
+    fn position_km(&self, d_days: f64, lo_days: f64, x_days: f64) -> (Vec3, Vec3) {
+        let (local, t) = self.granule(d_days, lo_days, x_days);
+        let base = local * 3 * self.n_coeffs;
+        let mut r_hi = [0.0; 3];
+        let mut r_lo = [0.0; 3];
+        for axis in 0..3 {
+            let s = base + axis * self.n_coeffs;
+            let (c0, rest) = chebyshev_value_parts(&self.coeffs[s..s + self.n_coeffs], t);
+            (r_hi[axis], r_lo[axis]) = two_sum(c0, rest);
+        }
+        (r_hi, r_lo)
+    }
+
+    /// Position [km] as a double-double (hi, lo) and velocity [km/day] at `d + lo` days
+    /// after the start of the span, with `d + lo` in the span (checked by the caller).
+    /// The granule is picked with the rounded sum `x = d + lo`; the offset into it is
+    /// formed as `(d - start) + lo`, which keeps the time resolution of the small part
+    /// (~1e-15 day) instead of that of `x`.
+    #[inline]
+    fn state_km(&self, d_days: f64, lo_days: f64, x_days: f64) -> (Vec3, Vec3, Vec3) {
+        let (local, t) = self.granule(d_days, lo_days, x_days);
         let dt_dday = 2.0 / self.days_per_set;
-        let base = idx * 3 * self.n_coeffs;
+        let base = local * 3 * self.n_coeffs;
         let mut r_hi = [0.0; 3];
         let mut r_lo = [0.0; 3];
         let mut v = [0.0; 3];
@@ -236,13 +327,35 @@ pub struct De405 {
     au_km: f64,
     /// 1 / (1 + EMRAT): the Moon's geocentric position times this is EMB minus Earth.
     earth_share: f64,
+    /// Dates accepted, in days after `jd_start`: [lo, hi) (hi included when it is the end of
+    /// the file's span), the granules held by all three bodies.
+    held_lo_days: f64,
+    held_hi_days: f64,
 }
 
 impl De405 {
     /// Load `constants.npy`, `jpl-sun.npy`, `jpl-moon.npy` and `jpl-earthmoon.npy` from the
     /// `de405` package folder `dir`. Errors name the offending file.
     pub fn from_dir(dir: impl AsRef<Path>) -> Result<Self, EphemError> {
-        let dir = dir.as_ref();
+        Self::load(dir.as_ref(), None)
+    }
+
+    /// Load only the granules that cover the dates `jd_start_tt ..= jd_end_tt` (Julian
+    /// dates, TT) of each body, reading just those rows of the `.npy` files (seek past the
+    /// header and the earlier rows). Every date in the span, and any other date in the
+    /// granules held, evaluates bit-identically to [`De405::from_dir`]; dates outside are
+    /// [`EphemError::OutOfRange`] naming the held span ([`De405::jd_span`]). An 8-h run
+    /// reads ~1-2 kB per body instead of ~25 MB; give the span a margin (e.g. a day) for
+    /// integrator stages past the end.
+    pub fn from_dir_span(
+        dir: impl AsRef<Path>,
+        jd_start_tt: f64,
+        jd_end_tt: f64,
+    ) -> Result<Self, EphemError> {
+        Self::load(dir.as_ref(), Some((jd_start_tt, jd_end_tt)))
+    }
+
+    fn load(dir: &Path, span_jd: Option<(f64, f64)>) -> Result<Self, EphemError> {
         let cpath = dir.join("constants.npy");
         let constants = npy::read_named_constants(&cpath)?;
         let get = |name: &str| -> Result<f64, EphemError> {
@@ -276,21 +389,63 @@ impl De405 {
             });
         }
         let span = jd_end - jd_start;
+        let window = match span_jd {
+            None => None,
+            Some((a, b)) => {
+                let inside = |jd: f64| jd.is_finite() && jd >= jd_start && jd <= jd_end;
+                for jd in [a, b] {
+                    if !inside(jd) {
+                        return Err(EphemError::OutOfRange {
+                            jd,
+                            start: jd_start,
+                            end: jd_end,
+                        });
+                    }
+                }
+                if a > b {
+                    return Err(EphemError::Format {
+                        path: dir.to_path_buf(),
+                        reason: format!(
+                            "requested span starts after it ends: JD {a} > JD {b} (pass \
+                             jd_start_tt <= jd_end_tt)"
+                        ),
+                    });
+                }
+                Some((a - jd_start, b - jd_start))
+            }
+        };
+        let sun = ChebBody::load(dir, De405Body::Sun, span, window)?;
+        let moon = ChebBody::load(dir, De405Body::Moon, span, window)?;
+        let emb = ChebBody::load(dir, De405Body::EarthMoon, span, window)?;
+        let (mut lo, mut hi) = (0.0f64, span);
+        for b in [&sun, &moon, &emb] {
+            let (l, h) = b.held_days();
+            lo = lo.max(l);
+            hi = hi.min(h);
+        }
         Ok(De405 {
-            sun: ChebBody::load(dir, De405Body::Sun, span)?,
-            moon: ChebBody::load(dir, De405Body::Moon, span)?,
-            emb: ChebBody::load(dir, De405Body::EarthMoon, span)?,
+            sun,
+            moon,
+            emb,
             jd_start,
             jd_end,
             emrat,
             au_km,
             earth_share: 1.0 / (1.0 + emrat),
+            held_lo_days: lo,
+            held_hi_days: hi,
         })
     }
 
-    /// Covered span, (first JD, last JD), in the ephemeris time argument (TT here).
+    /// Covered span, (first JD, last JD), in the ephemeris time argument (TT here): the
+    /// file's whole span after [`De405::from_dir`], the granules held after
+    /// [`De405::from_dir_span`] (the last JD itself is then excluded unless it is the end of
+    /// the file's span).
     pub fn jd_span(&self) -> (f64, f64) {
-        (self.jd_start, self.jd_end)
+        (
+            self.jd_start + self.held_lo_days,
+            self.jd_start + self.held_hi_days,
+        )
     }
 
     /// Earth/Moon mass ratio EMRAT of the file header.
@@ -310,13 +465,16 @@ impl De405 {
         // Subtract the large parts first (exact for dates within the span) to keep precision.
         let d = jd_tt.0 - self.jd_start;
         let x = d + jd_tt.1;
-        if x >= 0.0 && x <= self.jd_end - self.jd_start {
+        let full = self.jd_end - self.jd_start;
+        let below_top = x < self.held_hi_days || (x <= full && self.held_hi_days == full);
+        if x >= self.held_lo_days && below_top {
             Ok((d, jd_tt.1, x))
         } else {
+            let (start, end) = self.jd_span();
             Err(EphemError::OutOfRange {
                 jd: jd_tt.0 + jd_tt.1,
-                start: self.jd_start,
-                end: self.jd_end,
+                start,
+                end,
             })
         }
     }
@@ -339,6 +497,31 @@ impl De405 {
         let r_m: Vec3 = std::array::from_fn(|i| km_dd_to_m(r_hi[i], r_lo[i]));
         let v_mps: Vec3 = std::array::from_fn(|i| v_kmpd[i] * M_PER_KM / SECONDS_PER_DAY);
         Ok((r_m, v_mps))
+    }
+
+    /// Geocentric Sun and Moon positions [m], ICRF/J2000 axes, at the two-part Julian date
+    /// `jd_tt` (as [`De405::sun_moon_geocentric_j2000`] without the velocities, for the
+    /// third-body force: the same operations on the positions, so the same bits, at about
+    /// half the cost). Returns (r_sun_m, r_moon_m).
+    pub fn sun_moon_positions_geocentric_j2000(
+        &self,
+        jd_tt: (f64, f64),
+    ) -> Result<(Vec3, Vec3), EphemError> {
+        let (d, lo, x) = self.days_into_span(jd_tt)?;
+        let (r_sun_hi, r_sun_lo) = self.sun.position_km(d, lo, x);
+        let (r_moon_hi, r_moon_lo) = self.moon.position_km(d, lo, x);
+        let (r_emb_hi, r_emb_lo) = self.emb.position_km(d, lo, x);
+        let es = self.earth_share;
+        let mut r_sun_m = [0.0; 3];
+        let mut r_moon_m = [0.0; 3];
+        for i in 0..3 {
+            let small_km = r_sun_hi[i] + r_moon_hi[i] * es;
+            let (a, a_err) = two_sum(small_km, -r_emb_hi[i]);
+            let low = a_err - r_emb_lo[i] + r_sun_lo[i] + r_moon_lo[i] * es;
+            r_sun_m[i] = km_dd_to_m(a, low);
+            r_moon_m[i] = km_dd_to_m(r_moon_hi[i], r_moon_lo[i]);
+        }
+        Ok((r_sun_m, r_moon_m))
     }
 
     /// Geocentric Sun and Moon [m, m/s], ICRF/J2000 axes, at the two-part Julian date

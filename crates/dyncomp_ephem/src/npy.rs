@@ -222,7 +222,28 @@ fn read_raw(path: &Path) -> Result<Raw, EphemError> {
     parse_raw(path, bytes)
 }
 
+/// The parsed `.npy` header and the byte offset of the data.
+struct Header {
+    descr: Lit,
+    fortran_order: bool,
+    shape: Vec<usize>,
+    data_start: usize,
+}
+
 fn parse_raw(path: &Path, bytes: Vec<u8>) -> Result<Raw, EphemError> {
+    let h = parse_header(path, &bytes)?;
+    let mut data = bytes;
+    data.drain(..h.data_start);
+    Ok(Raw {
+        descr: h.descr,
+        fortran_order: h.fortran_order,
+        shape: h.shape,
+        data,
+    })
+}
+
+/// Parse the preamble and header dict from the first bytes of a `.npy` file (NEP 1).
+fn parse_header(path: &Path, bytes: &[u8]) -> Result<Header, EphemError> {
     if bytes.len() < 10 || &bytes[..6] != b"\x93NUMPY" {
         return Err(format_err(
             path,
@@ -284,14 +305,128 @@ fn parse_raw(path: &Path, bytes: Vec<u8>) -> Result<Raw, EphemError> {
             .collect::<Result<Vec<_>, _>>()?,
         _ => return Err(format_err(path, ".npy header has no tuple 'shape'")),
     };
-    let mut data = bytes;
-    data.drain(..data_start);
-    Ok(Raw {
+    Ok(Header {
         descr,
         fortran_order,
         shape,
-        data,
+        data_start,
     })
+}
+
+/// Read only the header of a `.npy` file: the first bytes up to the end of the header dict.
+fn read_header(path: &Path, file: &mut std::fs::File) -> Result<Header, EphemError> {
+    use std::io::Read;
+    let io = |source| EphemError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut pre = Vec::with_capacity(256);
+    file.by_ref().take(12).read_to_end(&mut pre).map_err(io)?;
+    let total = match pre.get(6) {
+        Some(1) if pre.len() >= 10 => 10 + u16::from_le_bytes([pre[8], pre[9]]) as usize,
+        Some(2 | 3) if pre.len() >= 12 => {
+            12 + u32::from_le_bytes([pre[8], pre[9], pre[10], pre[11]]) as usize
+        }
+        // Too short or unknown: let the parser name the problem.
+        _ => pre.len(),
+    };
+    if total > pre.len() {
+        file.by_ref()
+            .take((total - pre.len()) as u64)
+            .read_to_end(&mut pre)
+            .map_err(io)?;
+    }
+    parse_header(path, &pre)
+}
+
+/// Shape of a float64 `.npy` array, from its header only.
+pub fn read_f64_shape(path: &Path) -> Result<Vec<usize>, EphemError> {
+    let mut file = std::fs::File::open(path).map_err(|source| EphemError::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let h = read_header(path, &mut file)?;
+    f8_descr(path, &h.descr)?;
+    Ok(h.shape)
+}
+
+fn f8_descr(path: &Path, descr: &Lit) -> Result<Endian, EphemError> {
+    match descr {
+        Lit::Str(s) => f8_endian(s).ok_or_else(|| {
+            format_err(
+                path,
+                format!("element type '{s}' is not float64 ('<f8' or '>f8')"),
+            )
+        }),
+        _ => Err(format_err(
+            path,
+            "structured element type where a float64 array was expected",
+        )),
+    }
+}
+
+/// Rows `first .. first + count` (along the first axis) of a float64 `.npy` array, read by
+/// seeking past the header and the earlier rows (C order; a Fortran-ordered file is read
+/// whole and the rows taken from it). The result's shape is `[count, shape[1..]]`; also
+/// returns the file's full shape.
+pub fn read_f64_rows(
+    path: &Path,
+    first: usize,
+    count: usize,
+) -> Result<(F64Array, Vec<usize>), EphemError> {
+    use std::io::{Read, Seek, SeekFrom};
+    let io = |source| EphemError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut file = std::fs::File::open(path).map_err(io)?;
+    let h = read_header(path, &mut file)?;
+    let endian = f8_descr(path, &h.descr)?;
+    let full_shape = h.shape.clone();
+    let n_rows = *h
+        .shape
+        .first()
+        .ok_or_else(|| format_err(path, "a 0-dimensional array has no rows"))?;
+    if first.checked_add(count).map_or(true, |end| end > n_rows) {
+        return Err(format_err(
+            path,
+            format!(
+                "rows {first}..{} requested of {n_rows}",
+                first.saturating_add(count)
+            ),
+        ));
+    }
+    let row_len: usize = h.shape[1..].iter().product();
+    let mut shape = h.shape.clone();
+    shape[0] = count;
+    if h.fortran_order && h.shape.len() > 1 {
+        let all = read_f64_array(path)?;
+        let data = all.data[first * row_len..(first + count) * row_len].to_vec();
+        return Ok((F64Array { shape, data }, full_shape));
+    }
+    let row_bytes = row_len
+        .checked_mul(8)
+        .ok_or_else(|| format_err(path, "array shape overflows"))?;
+    let need = count * row_bytes;
+    file.seek(SeekFrom::Start((h.data_start + first * row_bytes) as u64))
+        .map_err(io)?;
+    let mut buf = Vec::with_capacity(need);
+    file.by_ref()
+        .take(need as u64)
+        .read_to_end(&mut buf)
+        .map_err(io)?;
+    if buf.len() < need {
+        return Err(format_err(
+            path,
+            format!(
+                "file truncated: shape {:?} needs {} data bytes, found fewer",
+                h.shape,
+                n_rows * row_bytes
+            ),
+        ));
+    }
+    let data = buf.chunks_exact(8).map(|c| read_f8(c, endian)).collect();
+    Ok((F64Array { shape, data }, full_shape))
 }
 
 /// A float64 array in C (row-major) order.
@@ -489,6 +624,77 @@ mod tests {
         out.extend_from_slice(h.as_bytes());
         out.extend_from_slice(data);
         out
+    }
+
+    /// Rows read by seeking equal the rows of the whole array (C and Fortran order, little
+    /// and big endian); out-of-range rows and truncated files are errors.
+    #[test]
+    fn rows_by_seek_equal_rows_of_the_whole_array() {
+        let shape = [5usize, 3, 2];
+        let val = |i: usize, j: usize, k: usize| (100 * i + 10 * j + k) as f64 + 0.25;
+        let (mut c_le, mut c_be, mut f_le) = (Vec::new(), Vec::new(), Vec::new());
+        for i in 0..5 {
+            for j in 0..3 {
+                for k in 0..2 {
+                    c_le.extend_from_slice(&val(i, j, k).to_le_bytes());
+                    c_be.extend_from_slice(&val(i, j, k).to_be_bytes());
+                }
+            }
+        }
+        for k in 0..2 {
+            for j in 0..3 {
+                for i in 0..5 {
+                    f_le.extend_from_slice(&val(i, j, k).to_le_bytes());
+                }
+            }
+        }
+        let dir = std::env::temp_dir().join(format!("dyncomp_npy_rows_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let files = [
+            (
+                "c_le",
+                "{'descr': '<f8', 'fortran_order': False, 'shape': (5, 3, 2), }",
+                c_le,
+            ),
+            (
+                "c_be",
+                "{'descr': '>f8', 'fortran_order': False, 'shape': (5, 3, 2), }",
+                c_be,
+            ),
+            (
+                "f_le",
+                "{'descr': '<f8', 'fortran_order': True, 'shape': (5, 3, 2), }",
+                f_le,
+            ),
+        ];
+        let mut checked = 0;
+        for (name, header, data) in &files {
+            let path = dir.join(format!("{name}.npy"));
+            std::fs::write(&path, npy_bytes(header, data)).unwrap();
+            assert_eq!(read_f64_shape(&path).unwrap(), shape.to_vec());
+            let whole = read_f64_array(&path).unwrap();
+            for first in 0..5 {
+                for count in 1..=(5 - first) {
+                    let (rows, full) = read_f64_rows(&path, first, count).unwrap();
+                    assert_eq!(full, shape.to_vec());
+                    assert_eq!(rows.shape, vec![count, 3, 2]);
+                    assert_eq!(rows.data[..], whole.data[first * 6..(first + count) * 6]);
+                    assert_eq!(rows.data[0], val(first, 0, 0), "{name}");
+                    checked += 1;
+                }
+            }
+            let err = read_f64_rows(&path, 3, 3).unwrap_err().to_string();
+            assert!(err.contains("rows 3..6 requested of 5"), "{err}");
+        }
+        // Truncated: the header promises 5 rows, the data holds 4.
+        let path = dir.join("short.npy");
+        let short = &files[0].2[..4 * 6 * 8];
+        std::fs::write(&path, npy_bytes(files[0].1, short)).unwrap();
+        assert!(read_f64_rows(&path, 0, 4).is_ok());
+        let err = read_f64_rows(&path, 4, 1).unwrap_err().to_string();
+        println!("{checked} row ranges equal; truncated file: {err}");
+        assert!(err.contains("truncated"), "{err}");
+        std::fs::remove_dir_all(&dir).ok();
     }
 
     #[test]
