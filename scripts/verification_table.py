@@ -241,9 +241,7 @@ def hold_estimate() -> list[str]:
     """RUN_6B: parity − fast predicted by the mean perturbation of the density/wind hold,
     propagated with the linearised two-body equation (same model as
     tests/test_fast_vs_parity.py::test_run6b_difference_predicted_by_the_hold_analytically)."""
-    from scipy.integrate import solve_ivp
-    from scipy.interpolate import CubicSpline
-
+    from dyncomp.analytic.drag_hold import hold_perturbations, propagate_linearised
     from dyncomp.catalogue import load_scenario
 
     sc = load_scenario("RUN_6B")
@@ -253,36 +251,11 @@ def hold_estimate() -> list[str]:
     t, r, v, rho = c["t_s"], pos(c), vel(c), c["rho_kgpm3"]
     mu, drag = cfg["gravity"]["mu_earth_m3ps2"], cfg["drag"]
     k = 0.5 * drag["cd"] * drag["area_m2"] / cfg["mass"]["mass_kg"]
-    w = np.array([0.0, 0.0, drag["wind_omega_radps"]])
     tau = sc.to_engine_config("reference-parity")["integrator"]["step_s"] / 2.0
-    rho_dot = CubicSpline(t, np.log(rho)).derivative()(t) * rho
-    u = v - np.cross(w, r)
-    un = np.linalg.norm(u, axis=1)[:, None]
-    e = np.cross(w, v)
-    da_rho = -k * (-tau * rho_dot)[:, None] * un * u
-    da_wind = -k * rho[:, None] * tau * (un * e + u * np.sum(u * e, axis=1)[:, None] / un)
-    r_spline = CubicSpline(t, r)
+    da_rho, da_wind = hold_perturbations(t, r, v, rho, k, drag["wind_omega_radps"], tau)
 
     def propagate(da):
-        da_spline = CubicSpline(t, da)
-
-        def rhs(tt, y):
-            x = r_spline(tt)
-            xn = np.linalg.norm(x)
-            G = mu / xn**3 * (3.0 * np.outer(x, x) / xn**2 - np.eye(3))
-            return np.concatenate([y[3:], G @ y[:3] + da_spline(tt)])
-
-        sol = solve_ivp(
-            rhs,
-            (0.0, t[-1]),
-            np.zeros(6),
-            method="DOP853",
-            rtol=1e-10,
-            atol=1e-14,
-            t_eval=t[::12],
-            max_step=30.0,
-        )
-        return sol.y[:3].T
+        return propagate_linearised(t, r, mu, da, t[::12])
 
     actual = pos(run_cfg(sc.to_engine_config("reference-parity"))) - pos(
         run_cfg(sc.to_engine_config("reference"))
