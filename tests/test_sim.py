@@ -241,6 +241,17 @@ def jeod_rows(shared, run_id: str) -> dict[str, np.ndarray]:
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
+def wrench(name: str, force_struct_n, torque_struct_nm, t_on_s: float, t_off_s: float) -> dict:
+    """One constant body-fixed wrench of the engine config, on over [t_on_s, t_off_s)."""
+    return {
+        "name": name,
+        "force_struct_n": force_struct_n,
+        "torque_struct_nm": torque_struct_nm,
+        "t_on_s": t_on_s,
+        "t_off_s": t_off_s,
+    }
+
+
 def jeod_case(run_id: str) -> dict:
     cfg = typical()
     cfg["id"] = run_id
@@ -249,39 +260,15 @@ def jeod_case(run_id: str) -> dict:
         cfg["initial_state"]["rate_reference"] = "j2000"
     elif run_id == "RUN_9A":
         cfg["initial_state"]["rate_reference"] = "j2000"
-        cfg["wrenches"] = [
-            {
-                "name": "torque",
-                "force_struct_n": [0.0, 0.0, 0.0],
-                "torque_struct_nm": [10.0, 0.0, 0.0],
-                "t_on_s": 1000.0,
-                "t_off_s": 2000.0,
-            }
-        ]
+        cfg["wrenches"] = [wrench("torque", [0.0, 0.0, 0.0], [10.0, 0.0, 0.0], 1000.0, 2000.0)]
     elif run_id == "RUN_9C":
         cfg["initial_state"]["rate_reference"] = "j2000"
-        cfg["wrenches"] = [
-            {
-                "name": "push",
-                "force_struct_n": [10.0, 0.0, 0.0],
-                "torque_struct_nm": [10.0, 0.0, 0.0],
-                "t_on_s": 1000.0,
-                "t_off_s": 2000.0,
-            }
-        ]
+        cfg["wrenches"] = [wrench("push", [10.0, 0.0, 0.0], [10.0, 0.0, 0.0], 1000.0, 2000.0)]
     elif run_id == "RUN_6C":
         # JEOD's validation rows were made with the burn ending at 1048 s (reference README).
         cfg["mass"] = copy.deepcopy(CYLINDER)
         cfg["initial_state"]["attitude_angles_rad"] = [0.0, 0.0, 0.0]
-        cfg["wrenches"] = [
-            {
-                "name": "burn",
-                "force_struct_n": [0.0, -29000.0, 0.0],
-                "torque_struct_nm": [0.0, 0.0, 0.0],
-                "t_on_s": 1000.0,
-                "t_off_s": 1048.0,
-            }
-        ]
+        cfg["wrenches"] = [wrench("burn", [0.0, -29000.0, 0.0], [0.0, 0.0, 0.0], 1000.0, 1048.0)]
     elif run_id == "RUN_5C":
         cfg["initial_state"]["r_j2000_m"] = [-4315967.74, 960356.20, 5167269.53]
         cfg["initial_state"]["v_j2000_mps"] = [129.091037, -7491.513855, 1452.515654]
@@ -585,15 +572,7 @@ def test_inconsistent_settings_are_refused():
     with pytest.raises(_core.DyncompError, match=r"euler_sequences\.lvlh"):
         run(cfg)
     cfg = typical(duration_s=60.0)
-    cfg["wrenches"] = [
-        {
-            "name": "odd",
-            "force_struct_n": [1.0, 0, 0],
-            "torque_struct_nm": [0, 0, 0],
-            "t_on_s": 10.01,
-            "t_off_s": 20.0,
-        }
-    ]
+    cfg["wrenches"] = [wrench("odd", [1.0, 0, 0], [0, 0, 0], 10.01, 20.0)]
     with pytest.raises(_core.DyncompError, match=r"t_on_s"):
         run(cfg)
     cfg = typical(duration_s=60.0)
@@ -608,15 +587,7 @@ def test_zero_duration_and_wrench_rows(method):
     out = run(typical(duration_s=0.0, method=method))
     assert out["columns"]["t_s"] == [0.0]
     cfg = typical(duration_s=120.0, method=method)
-    cfg["wrenches"] = [
-        {
-            "name": "a",
-            "force_struct_n": [100.0, 0, 0],
-            "torque_struct_nm": [0, 0, 1.0],
-            "t_on_s": 60.0,
-            "t_off_s": 90.0,
-        }
-    ]
+    cfg["wrenches"] = [wrench("a", [100.0, 0, 0], [0, 0, 1.0], 60.0, 90.0)]
     c = run(cfg)["columns"]
     print(method, "f_ext_x rows", c["f_ext_struct_x_N"], "tau_ext_z rows", c["tau_ext_struct_z_Nm"])
     assert c["f_ext_struct_x_N"] == [0.0, 100.0, 0.0]
