@@ -173,15 +173,34 @@ def write_json(
 # ------------------------------------------------------------------------------ JUnit
 
 
-def _junit_checks(root: ET.Element, checks: Sequence) -> None:
-    suite = ET.SubElement(
+def _junit_suite(
+    root: ET.Element, name: str, *, tests: int, failures: int, errors: int, skipped: int
+) -> ET.Element:
+    """A <testsuite> element with its counts."""
+    return ET.SubElement(
         root,
         "testsuite",
-        name="analytic checks",
-        tests=str(len(checks)),
-        failures=str(sum(c.status == FAIL for c in checks)),
-        errors="0",
-        skipped=str(sum(c.status == INFO for c in checks)),
+        name=name,
+        tests=str(tests),
+        failures=str(failures),
+        errors=str(errors),
+        skipped=str(skipped),
+    )
+
+
+def _junit_failure(tc: ET.Element, description: str, msg: str) -> None:
+    """A tolerance <failure> of a testcase: `msg` as its message, with `description` as text."""
+    ET.SubElement(tc, "failure", message=msg, type="tolerance").text = f"{description}: {msg}"
+
+
+def _junit_checks(root: ET.Element, checks: Sequence) -> None:
+    suite = _junit_suite(
+        root,
+        "analytic checks",
+        tests=len(checks),
+        failures=sum(c.status == FAIL for c in checks),
+        errors=0,
+        skipped=sum(c.status == INFO for c in checks),
     )
     for c in checks:
         tc = ET.SubElement(suite, "testcase", classname=f"{c.scenario}.{c.federate}", name=c.id)
@@ -190,9 +209,7 @@ def _junit_checks(root: ET.Element, checks: Sequence) -> None:
             f"{c.tolerance}"
         )
         if c.status == FAIL:
-            ET.SubElement(
-                tc, "failure", message=msg, type="tolerance"
-            ).text = f"{c.description}: {msg}"
+            _junit_failure(tc, c.description, msg)
         elif c.status == INFO:
             ET.SubElement(tc, "skipped", message=f"informational: {msg}")
         ET.SubElement(tc, "system-out").text = f"{c.description}: {msg}"
@@ -209,14 +226,13 @@ def write_junit(
         fails = sum(c.status == FAIL for c in r.results)
         skips = sum(c.status in (NOT_COMPARABLE, INFO) for c in r.results)
         errs = sum(c.status == NOT_COMPARABLE and c.criterion.kind == "pass" for c in r.results)
-        suite = ET.SubElement(
+        suite = _junit_suite(
             root,
-            "testsuite",
-            name=f"{r.scenario} [{r.criteria_set}] {r.label_a} vs {r.label_b}",
-            tests=str(len(r.results)),
-            failures=str(fails),
-            errors=str(errs),
-            skipped=str(skips - errs),
+            f"{r.scenario} [{r.criteria_set}] {r.label_a} vs {r.label_b}",
+            tests=len(r.results),
+            failures=fails,
+            errors=errs,
+            skipped=skips - errs,
         )
         for c in r.results:
             tc = ET.SubElement(
@@ -227,9 +243,7 @@ def write_junit(
                 f"{c.tolerance} {c.unit}; margin {_num(c.margin)}"
             )
             if c.status == FAIL:
-                ET.SubElement(
-                    tc, "failure", message=msg, type="tolerance"
-                ).text = f"{c.description}: {msg}"
+                _junit_failure(tc, c.description, msg)
             elif c.status == NOT_COMPARABLE and c.criterion.kind == "pass":
                 ET.SubElement(
                     tc, "error", message=f"not comparable: {c.reason}", type="NC"
