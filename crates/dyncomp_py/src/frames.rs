@@ -31,6 +31,24 @@ fn seq(name: &str) -> PyResult<fr::EulerSequence> {
     fr::EulerSequence::from_name(name).map_err(to_py_err)
 }
 
+/// The run's validated [`TimeModel`], its errors as Python exceptions.
+fn time_model(
+    epoch_utc_ymdhm: [i32; 5],
+    epoch_utc_sec: f64,
+    tai_minus_utc_s: f64,
+    ut1_minus_tai_s: f64,
+    tt_minus_tai_s: f64,
+) -> PyResult<TimeModel> {
+    TimeModel::try_new(
+        epoch_utc_ymdhm,
+        epoch_utc_sec,
+        tai_minus_utc_s,
+        ut1_minus_tai_s,
+        tt_minus_tai_s,
+    )
+    .map_err(to_py_err)
+}
+
 /// Two-part Julian date (day, frac) of a proleptic-Gregorian UTC/TAI/... calendar date.
 #[pyfunction]
 fn jd_from_calendar(
@@ -60,14 +78,13 @@ fn time_scales<'py>(
     ut1_minus_tai_s: f64,
     tt_minus_tai_s: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let tm = TimeModel::try_new(
+    let tm = time_model(
         epoch_utc_ymdhm,
         epoch_utc_sec,
         tai_minus_utc_s,
         ut1_minus_tai_s,
         tt_minus_tai_s,
-    )
-    .map_err(to_py_err)?;
+    )?;
     let d = PyDict::new(py);
     for (k, j) in [
         ("utc", tm.jd_utc(t_s)),
@@ -137,14 +154,13 @@ fn parity_earth_orientation_sim<'py>(
     ut1_minus_tai_s: f64,
     tt_minus_tai_s: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let tm = TimeModel::try_new(
+    let tm = time_model(
         epoch_utc_ymdhm,
         epoch_utc_sec,
         tai_minus_utc_s,
         ut1_minus_tai_s,
         tt_minus_tai_s,
-    )
-    .map_err(to_py_err)?;
+    )?;
     let par = fr::ParityEarthOrientation::new(tm.jd_tt(t_update_s), polar);
     eo_dict(py, &par.at_sim_time(&tm, t_s))
 }
