@@ -241,6 +241,18 @@ def jeod_rows(shared, run_id: str) -> dict[str, np.ndarray]:
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
+def row_index(t_sim: np.ndarray, t_ref: np.ndarray) -> np.ndarray:
+    """Indices of the engine's rows at the reference times (every one must have been logged)."""
+    idx = np.searchsorted(t_sim, t_ref)
+    assert np.all(t_sim[idx] == t_ref)
+    return idx
+
+
+def ref3(rows: dict[str, np.ndarray], prefix: str) -> np.ndarray:
+    """N x 3 array of the reference columns <prefix>_x, _y, _z."""
+    return np.stack([rows[f"{prefix}_x"], rows[f"{prefix}_y"], rows[f"{prefix}_z"]], axis=1)
+
+
 def wrench(name: str, force_struct_n, torque_struct_nm, t_on_s: float, t_off_s: float) -> dict:
     """One constant body-fixed wrench of the engine config, on over [t_on_s, t_off_s)."""
     return {
@@ -300,17 +312,16 @@ def test_jeod_rows(shared, run_id, att_tol_deg, method):
     cfg["integrator"]["method"] = method
     out = run(cfg)
     t_sim = np.array(out["columns"]["t_s"])
-    idx = np.searchsorted(t_sim, ref["t"])
-    assert np.all(t_sim[idx] == ref["t"])
+    idx = row_index(t_sim, ref["t"])
     r = col3(out, "r_j2000", "_m")[idx]
-    r_ref = np.stack([ref["r_x"], ref["r_y"], ref["r_z"]], axis=1)
+    r_ref = ref3(ref, "r")
     perr = np.linalg.norm(r - r_ref, axis=1).max()
     t_ref = np.stack([ref[f"T{i}{j}"] for i in range(3) for j in range(3)], axis=1).reshape(
         -1, 3, 3
     )
     aerr = attitude_angle_deg(tmat(out)[idx], t_ref).max()
     w = col3(out, "w_body", "_radps")[idx]
-    w_ref = np.stack([ref["w_x"], ref["w_y"], ref["w_z"]], axis=1)
+    w_ref = ref3(ref, "w")
     werr = np.abs(w - w_ref).max()
     print(
         f"{run_id} {method}: max |dr| = {perr:.3e} m, max attitude error = {aerr:.3e} deg, max |dw| = {werr:.3e} rad/s"
@@ -376,8 +387,7 @@ def test_earth_orientation_columns_vs_jeod_run6b(shared, method):
     out = run(cfg)
     c = out["columns"]
     t_sim = np.array(c["t_s"])
-    idx = np.searchsorted(t_sim, ref["t"])
-    assert np.all(t_sim[idx] == ref["t"])
+    idx = row_index(t_sim, ref["t"])
     errs = {}
     for name, jeod, transposed in [
         ("P", "P", True),
@@ -457,13 +467,12 @@ def test_field_and_third_body_vs_jeod(shared, run_id, method):
     ref = jeod_rows(shared, run_id)
     out = run(field_case(shared, run_id, method))
     t_sim = np.array(out["columns"]["t_s"])
-    idx = np.searchsorted(t_sim, ref["t"])
-    assert np.all(t_sim[idx] == ref["t"])
+    idx = row_index(t_sim, ref["t"])
     r = col3(out, "r_j2000", "_m")[idx]
-    r_ref = np.stack([ref["r_x"], ref["r_y"], ref["r_z"]], axis=1)
+    r_ref = ref3(ref, "r")
     perr = np.linalg.norm(r - r_ref, axis=1).max()
     a = col3(out, "a_j2000", "_mps2")[idx][1:]
-    a_ref = np.stack([ref["a_x"], ref["a_y"], ref["a_z"]], axis=1)[1:]
+    a_ref = ref3(ref, "a")[1:]
     aerr = np.linalg.norm(a - a_ref, axis=1).max()
     geo = geodetic_consistency(out)
     print(
@@ -508,20 +517,18 @@ def test_met_drag_vs_jeod_run6b(shared, method):
     out = run(drag_case("RUN_6B", method))
     c = out["columns"]
     t_sim = np.array(c["t_s"])
-    ia = np.searchsorted(t_sim, aero["t"])
-    assert np.all(t_sim[ia] == aero["t"])
+    ia = row_index(t_sim, aero["t"])
     rho = np.array(c["rho_kgpm3"])[ia]
     rho_rel = np.abs(rho / aero["rho"] - 1).max()
     fa = col3(out, "f_aero_struct", "_N")[ia]
-    fa_ref = np.stack([aero["Faero_x"], aero["Faero_y"], aero["Faero_z"]], axis=1)
+    fa_ref = ref3(aero, "Faero")
     fmag_rel = np.abs(np.linalg.norm(fa, axis=1) / np.linalg.norm(fa_ref, axis=1) - 1).max()
-    iss = np.searchsorted(t_sim, state["t"])
-    assert np.all(t_sim[iss] == state["t"])
+    iss = row_index(t_sim, state["t"])
     r = col3(out, "r_j2000", "_m")[iss]
-    r_ref = np.stack([state["r_x"], state["r_y"], state["r_z"]], axis=1)
+    r_ref = ref3(state, "r")
     perr = np.linalg.norm(r - r_ref, axis=1).max()
     ng = col3(out, "a_nongrav_j2000", "_mps2")[iss][1:]
-    ng_ref = np.stack([state["ng_x"], state["ng_y"], state["ng_z"]], axis=1)[1:]
+    ng_ref = ref3(state, "ng")[1:]
     ng_rel = (np.linalg.norm(ng - ng_ref, axis=1) / np.linalg.norm(ng_ref, axis=1)).max()
     print(
         f"RUN_6B {method}: max |rho/rho_jeod - 1| = {rho_rel:.3e}, max ||F_aero|/|F_jeod| - 1| = {fmag_rel:.3e}, "
