@@ -271,6 +271,19 @@ def _grouped(results: Sequence[ComparisonResult]) -> dict[str, list[ComparisonRe
     return by
 
 
+def _finished_png(fig, ax) -> bytes:
+    """Grid, legend and tight layout on a one-axes figure; its PNG bytes; the figure closed."""
+    import matplotlib.pyplot as plt
+
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    return buf.getvalue()
+
+
 def _plot_png(c, title: str) -> bytes:
     import matplotlib
 
@@ -302,13 +315,7 @@ def _plot_png(c, title: str) -> bytes:
     ax.set_xlabel("t [s]")
     ax.set_ylabel(f"difference [{c.unit}]")
     ax.set_title(title, fontsize=9)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png")
-    plt.close(fig)
-    return buf.getvalue()
+    return _finished_png(fig, ax)
 
 
 _CSS = """body{font-family:sans-serif;margin:1.5em}table{border-collapse:collapse;margin:.5em 0}
@@ -329,13 +336,7 @@ def _libration_png(c) -> bytes:
     ax.set_xlabel("t [s]")
     ax.set_ylabel("angle [deg]")
     ax.set_title(f"{c.scenario} ({c.federate}): libration in LVLH", fontsize=9)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
-    fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png")
-    plt.close(fig)
-    return buf.getvalue()
+    return _finished_png(fig, ax)
 
 
 #: TC10 table rows: (label, unit, measured key, pendulum key, integration key, linear keys)
