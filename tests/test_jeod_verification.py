@@ -92,12 +92,18 @@ def _check(res, mode: str, scenario: str) -> None:
         )
 
 
+def _compare_checked(runs, jeod, scenario: str, mode: str):
+    """The run of `scenario` in `mode` against JEOD's rows, through `_check`; the result and
+    its criteria by id."""
+    res = compare_logs(runs[(scenario, mode)], jeod[scenario])
+    _check(res, mode, scenario)
+    return res, {r.id: r for r in res.results}
+
+
 @pytest.mark.parametrize("mode", MODES)
 @pytest.mark.parametrize("scenario", TRANSLATIONAL)
 def test_translational_vs_jeod(runs, jeod, scenario, mode):
-    res = compare_logs(runs[(scenario, mode)], jeod[scenario])
-    _check(res, mode, scenario)
-    by_id = {r.id: r for r in res.results}
+    _, by_id = _compare_checked(runs, jeod, scenario, mode)
     if scenario == "RUN_3B":  # TC3 has the planet-fixed criterion as a pass criterion
         assert by_id["pos_ecef"].status == "PASS"
     if mode == "reference-parity":
@@ -108,9 +114,7 @@ def test_translational_vs_jeod(runs, jeod, scenario, mode):
 @pytest.mark.parametrize("mode", MODES)
 @pytest.mark.parametrize("scenario", ROTATIONAL)
 def test_rotation_vs_jeod(runs, jeod, scenario, mode):
-    res = compare_logs(runs[(scenario, mode)], jeod[scenario])
-    _check(res, mode, scenario)
-    by_id = {r.id: r for r in res.results}
+    res, by_id = _compare_checked(runs, jeod, scenario, mode)
     if scenario != "RUN_6C_VAL":
         att = [r for r in res.pass_results if r.criterion.quantity.startswith("attitude")]
         assert len(att) == 1, "one per-axis attitude criterion expected"
