@@ -373,13 +373,10 @@ impl Env {
         };
         let t0 = self.prof.start();
         let jd = self.time.jd_tt(t_s);
-        let sm = e.sun_moon_geocentric_j2000((jd.day, jd.frac));
+        let sm = e.sun_moon_positions_geocentric_j2000((jd.day, jd.frac));
         self.prof.stop(t0, Slot::Ephemeris);
-        let sm = sm.map_err(|e| e.to_string())?;
-        Ok(Some(SunMoonPos {
-            r_sun: sm.r_sun_m,
-            r_moon: sm.r_moon_m,
-        }))
+        let (r_sun, r_moon) = sm.map_err(|e| e.to_string())?;
+        Ok(Some(SunMoonPos { r_sun, r_moon }))
     }
 }
 
