@@ -39,6 +39,17 @@ def _is_number(v: Any) -> bool:
     return isinstance(v, int | float) and not isinstance(v, bool)
 
 
+def _finite_list(file: Path | str, key: str, value: Any, n: int) -> list[float]:
+    """`value` as a list of `n` finite floats, or the error naming the key."""
+    if (
+        not isinstance(value, list)
+        or len(value) != n
+        or not all(_is_number(x) and math.isfinite(float(x)) for x in value)
+    ):
+        raise fail(file, key, f"expected a list of {n} finite numbers, got {value!r}")
+    return [float(x) for x in value]
+
+
 def _check_value(file: Path | str, key: str, value: Any, f: Field) -> Any:
     k = f.kind
     if k == "str":
@@ -62,13 +73,7 @@ def _check_value(file: Path | str, key: str, value: Any, f: Field) -> Any:
             raise fail(file, key, f"expected a finite number, got {value!r}")
         return float(value)
     if k == "vec3":
-        if (
-            not isinstance(value, list)
-            or len(value) != 3
-            or not all(_is_number(x) and math.isfinite(float(x)) for x in value)
-        ):
-            raise fail(file, key, f"expected a list of 3 finite numbers, got {value!r}")
-        return [float(x) for x in value]
+        return _finite_list(file, key, value, 3)
     if k == "mat3":
         if not isinstance(value, list) or len(value) != 3:
             raise fail(file, key, f"expected a 3x3 matrix (3 rows of 3 numbers), got {value!r}")
@@ -92,13 +97,7 @@ def _check_value(file: Path | str, key: str, value: Any, f: Field) -> Any:
             raise fail(file, key, f"expected a list, got {type(value).__name__}")
         return value
     if k == "list2":
-        if (
-            not isinstance(value, list)
-            or len(value) != 2
-            or not all(_is_number(x) and math.isfinite(float(x)) for x in value)
-        ):
-            raise fail(file, key, f"expected a list of 2 finite numbers, got {value!r}")
-        return [float(x) for x in value]
+        return _finite_list(file, key, value, 2)
     if k == "str_list":
         if not isinstance(value, list) or not all(isinstance(x, str) for x in value):
             raise fail(file, key, f"expected a list of strings, got {value!r}")
