@@ -6,6 +6,9 @@
 //! torque): the 13-state translation + rotation problem from JEOD's t = 0 row. Both with the
 //! JEOD-parity RK4 (0.03125 s, quaternion normalised after every step).
 
+mod common;
+
+use common::point_mass_gradient;
 use dyncomp_dynamics::{
     dop853_integrate, euler_rigid_body, gravity_gradient_torque, quat_conjugate, quat_derivative,
     quat_multiply, quat_normalize, quat_sign_continuity, quat_to_transform, rk4_step, Dop853,
@@ -185,14 +188,8 @@ struct Coupled {
 impl OdeSystem<13> for Coupled {
     fn deriv(&mut self, _t: f64, y: &[f64; 13]) -> [f64; 13] {
         let r = [y[0], y[1], y[2]];
-        let rn = norm(r);
-        let (k3, k5) = (MU / rn.powi(3), MU / rn.powi(5));
-        let mut g_in = [[0.0; 3]; 3];
-        for i in 0..3 {
-            for j in 0..3 {
-                g_in[i][j] = 3.0 * k5 * r[i] * r[j] - if i == j { k3 } else { 0.0 };
-            }
-        }
+        let k3 = MU / norm(r).powi(3);
+        let g_in = point_mass_gradient(MU, r);
         let q = [y[6], y[7], y[8], y[9]];
         let w = [y[10], y[11], y[12]];
         let t = quat_to_transform(q);

@@ -1,6 +1,9 @@
 //! Rigid-body kernels: quaternion convention and kinematics, Euler's equations (torque-free
 //! invariants and the closed-form axisymmetric solution), gravity-gradient torque.
 
+mod common;
+
+use common::point_mass_gradient;
 use dyncomp_dynamics::{
     dop853_integrate, euler_rigid_body, gravity_gradient_torque, quat_derivative,
     quat_from_transform, quat_multiply, quat_normalize, quat_sign_continuity, quat_to_transform,
@@ -377,14 +380,8 @@ fn gravity_gradient_torque_point_mass_and_general_formula() {
             }
         }
         let r = [7e6 * rng.sym(), 7e6 * rng.sym(), 7e6 * rng.sym()];
-        let rn = norm(r);
-        let (k5, k3) = (mu / rn.powi(5), mu / rn.powi(3));
-        let mut g = [[0.0; 3]; 3];
-        for i in 0..3 {
-            for j in 0..3 {
-                g[i][j] = 3.0 * k5 * r[i] * r[j] - if i == j { k3 } else { 0.0 };
-            }
-        }
+        let k5 = mu / norm(r).powi(5);
+        let g = point_mass_gradient(mu, r);
         let tau = gravity_gradient_torque(&g, &inertia);
         let ir = mat_vec(&inertia, r);
         let rxir = cross(r, ir);
