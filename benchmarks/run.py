@@ -9,7 +9,7 @@ scenario of the catalogue in both modes and prints the suite's totals.
     python benchmarks/run.py                      # RUN_2
     python benchmarks/run.py --scenarios RUN_2 RUN_7D --repeat 5
     python benchmarks/run.py --all --repeat 1 --no-profile
-    python benchmarks/run.py --all --dump /tmp/cfgs   # contract JSON for the Rust example
+    python benchmarks/run.py --all --dump cfgs   # contract JSON for the Rust example
 """
 
 from __future__ import annotations

@@ -330,27 +330,6 @@ pub fn met_atmosphere_with(inp: &MetInputs, opt: MetOptions) -> Result<MetOutput
     THREAD_MET_CACHE.with(|c| met_atmosphere_cached(&mut c.borrow_mut(), inp, opt))
 }
 
-/// The MET evaluation as it was before the quadrature used precomputed node tables (TM
-/// secs. 3.1-3.5, the straightforward cell-by-cell form). Kept only so that tests can prove
-/// the fast form reproduces it bit for bit; use [`met_atmosphere_with`].
-#[doc(hidden)]
-pub fn met_atmosphere_reference_with(
-    inp: &MetInputs,
-    opt: MetOptions,
-) -> Result<MetOutput, AtmosError> {
-    check_inputs(inp, opt)?;
-    let z = inp.alt_geodetic_m / 1000.0;
-    let lat = inp.lat_geodetic_rad.clamp(-FRAC_PI_2, FRAC_PI_2);
-    let (year, doy, day_fraction) = calendar_from_tjt(inp.tjt_utc);
-    check_year(year)?;
-    let sun = match opt.flavor {
-        MetFlavor::Jeod => reference::solar_angles_met1988(inp.tjt_utc, doy, inp.lon_rad),
-        MetFlavor::TmV2 => solar_angles_tm(inp.tjt_utc, doy, day_fraction, inp.lon_rad),
-    };
-    let t_inf = reference::exospheric_temperature_k(inp, lat, &sun, opt);
-    Ok(reference::jacchia(z, lat, t_inf, &sun, opt.flavor))
-}
-
 /// Temperature profile T(z) [K] for altitude `alt_km` given T_inf (TM eqs. 11, 12, 14-18).
 pub fn met_temperature_profile_k(alt_km: f64, t_inf_k: f64) -> f64 {
     Profile::new(t_inf_k, MetFlavor::TmV2).temp(alt_km)
@@ -590,12 +569,10 @@ fn inflection_temperature_k(t_inf: f64) -> f64 {
 /// them inside every `temp` call: the results are bit-identical).
 #[derive(Clone, Copy)]
 struct Profile {
-    t_inf: f64,
     /// Inflection-point temperature T_x (eq. 11).
     t_x: f64,
-    /// G_x / (T_x - T90) = 1.9/35 per km (eq. 14); JEOD rounds it to 0.054285714.
-    k1: f64,
-    /// G_x = k1 (T_x - T90), the gradient at z_x (eq. 14).
+    /// G_x = k1 (T_x - T90), the gradient at z_x (eq. 14); k1 = 1.9/35 per km, which JEOD
+    /// rounds to 0.054285714.
     g_x: f64,
     /// 1.7 (T_x - T90) / 35^3, the cubic coefficient below z_x (eqs. 12, 15).
     c3: f64,
@@ -614,9 +591,7 @@ impl Profile {
         let t_x = inflection_temperature_k(t_inf);
         let dtx = t_x - T90;
         Profile {
-            t_inf,
             t_x,
-            k1,
             g_x: k1 * dtx,
             c3: 1.7 * dtx / 42875.0,
             c4: 0.8 * dtx / 1_500_625.0,
@@ -646,24 +621,6 @@ impl Profile {
     fn temp_above(&self, dz: f64, w: f64) -> f64 {
         let arg = self.g_x * dz * w;
         self.t_x + self.a * arg.atan2(self.a)
-    }
-
-    /// T(z) in the original form, every factor formed inside the call (TM eqs. 12, 14-18);
-    /// the reference that [`Profile::temp`] reproduces bit for bit.
-    fn temp_reference(&self, z: f64) -> f64 {
-        let dz = z - ZX;
-        let dtx = self.t_x - T90;
-        let g_x = self.k1 * dtx; // eq. 14, the gradient at z_x
-        if dz <= 0.0 {
-            let dz2 = dz * dz;
-            self.t_x + g_x * dz
-                - 1.7 * dtx / 42875.0 * dz2 * dz
-                - 0.8 * dtx / 1_500_625.0 * dz2 * dz2
-        } else {
-            let a = 2.0 * (self.t_inf - self.t_x) / PI;
-            let arg = g_x * dz * (1.0 + 4.5e-6 * dz * dz * dz.sqrt());
-            self.t_x + a * arg.atan2(a)
-        }
     }
 }
 
@@ -992,299 +949,6 @@ fn jacchia(
         cp: gamma * cv,
         cv,
         sun: *sun,
-    }
-}
-
-/// The barometric/diffusion part as it was before the node tables (a straightforward
-/// cell-by-cell quadrature, T(z) with every factor formed per call): the reference that the
-/// fast form must reproduce bit for bit (tests/met_reference.rs).
-mod reference {
-    use super::*;
-
-    /// Solar declination and hour angle of the MET-1988 program (CR-179359), kept by JEOD:
-    /// solar longitude from a two-term series in days since 1956-12-31, obliquity
-    /// 23.4523 deg - 0.013 deg per Julian century from 1900, hour angle from the Greenwich
-    /// mean position of the Sun (Newcomb polynomial) plus the east longitude.
-    pub(super) fn solar_angles_met1988(tjt: f64, doy: f64, lon_rad: f64) -> SolarAngles {
-        // The program's truncated constants, kept for parity.
-        const DEG: f64 = 0.017453293;
-        let day0 = tjt.floor();
-        let fday = tjt - day0;
-        // Julian centuries from 1900 Jan 0.5 to the date's noon (JD_noon - 2415020) / 36525.
-        let cent = (day0 + 24980.5) / 36525.0;
-        // Days from 1956-12-31 0h UT (TJT -4162).
-        let d56 = day0 + 4162.0 + fday;
-        let lam = (0.0172028 * d56 + 0.0335 * (0.017202 * (d56 - 3.0)).sin() - 1.407)
-            .rem_euclid(TWO_PI_TRUNC);
-        let eps = (23.4523 - 0.013 * cent) * DEG;
-        let dec = (lam.sin() * eps.sin()).asin();
-        // Right ascension in the quadrant of the ecliptic longitude.
-        let ra = (eps.cos() * lam.sin()).atan2(lam.cos()).rem_euclid(TAU);
-        let minutes = fday * 1440.0;
-        let gmp =
-            (99.6909833 + 36000.76892 * cent + 0.00038708 * cent * cent + 0.250684477 * minutes)
-                .rem_euclid(360.0);
-        let mut h = gmp * DEG + lon_rad - ra;
-        while h > PI {
-            h -= TWO_PI_TRUNC;
-        }
-        while h < -PI {
-            h += TWO_PI_TRUNC;
-        }
-        SolarAngles {
-            declination_rad: dec,
-            hour_angle_rad: h,
-            obliquity_rad: eps,
-            day_of_year: doy,
-        }
-    }
-
-    /// T_inf = T_l + dT_g + dT_s (TM eqs. 19-25).
-    pub(super) fn exospheric_temperature_k(
-        inp: &MetInputs,
-        lat: f64,
-        sun: &SolarAngles,
-        opt: MetOptions,
-    ) -> f64 {
-        let (f, fb) = (inp.f107, inp.f107_avg);
-        // Eq. 19: night-time minimum for zero geomagnetic activity.
-        let t_c = 383.0 + 3.32 * fb + 1.8 * (f - fb);
-        // Eq. 20: diurnal variation; R = 0.31, m = 2.5, n = 3; beta, p, gamma in rad.
-        let (beta, p, gamma, two_pi) = match opt.flavor {
-            MetFlavor::Jeod => (-0.6457718, 0.1047198, 0.7504916, TWO_PI_TRUNC),
-            MetFlavor::TmV2 => (
-                -37f64.to_radians(),
-                6f64.to_radians(),
-                43f64.to_radians(),
-                TAU,
-            ),
-        };
-        let dec = sun.declination_rad;
-        let h = sun.hour_angle_rad;
-        let eta = 0.5 * (lat - dec).abs();
-        let theta = 0.5 * (lat + dec).abs();
-        let mut tau = h + beta + p * (h + gamma).sin();
-        if tau > PI {
-            tau -= two_pi;
-        } else if tau < -PI {
-            tau += two_pi;
-        }
-        let st = theta.sin();
-        let ce = eta.cos();
-        let a_sin = st * st * st.sqrt();
-        let a_cos = ce * ce * ce.sqrt();
-        let c3 = (0.5 * tau).cos().powi(3);
-        let t_l = t_c * (1.0 + 0.31 * (a_sin + c3 * (a_cos - a_sin)));
-        // Eqs. 21/22: geomagnetic activity.
-        let dt_g = match opt.index {
-            GeomagneticIndex::Ap => inp.ap + 100.0 * (1.0 - (-0.08 * inp.ap).exp()),
-            GeomagneticIndex::Kp => 28.0 * inp.ap + 0.03 * inp.ap.exp(),
-        };
-        // Eqs. 23/24: semiannual variation; d = day number of the year (as the TM program and
-        // JEOD use it; the TM sample of sec. 4.3 is reproduced with d = 20 on January 20).
-        let (ph1, ph2, ph3) = match opt.flavor {
-            MetFlavor::Jeod => (5.974262, 3.9531708, 4.3214352),
-            MetFlavor::TmV2 => (
-                342.3f64.to_radians(),
-                226.5f64.to_radians(),
-                247.6f64.to_radians(),
-            ),
-        };
-        let fy = sun.day_of_year / YEAR_DAYS;
-        let g3 = (0.5 * (1.0 + (TAU * fy + ph1).sin())).powf(2.16);
-        let ts = fy + 0.1145 * (g3 - 0.5);
-        let dt_s =
-            2.41 + fb * (0.349 + 0.206 * (TAU * ts + ph2).sin()) * (2.0 * TAU * ts + ph3).sin();
-        t_l + dt_g + dt_s
-    }
-
-    /// Integral of [M(z)] g(z)/T(z) dz' from cell boundary `CELL_Z[k0]` to `z_end` by the MET
-    /// program's cell-wise Gauss-Legendre quadrature (TM sec. 3.1.1), in kg kmol^-1 m s^-2 K^-1 km.
-    fn integrate_g_over_t(k0: usize, z_end: f64, prof: &Profile, with_m: bool) -> f64 {
-        let f = |z: f64| {
-            let v = gravity_mps2(z) / prof.temp_reference(z);
-            if with_m {
-                v * mol_weight_low(z)
-            } else {
-                v
-            }
-        };
-        let mut total = 0.0;
-        let mut k = k0;
-        while k < 8 && CELL_Z[k] < z_end {
-            let lo = CELL_Z[k];
-            let hi = z_end.min(CELL_Z[k + 1]);
-            let h = 0.5 * (hi - lo);
-            let mid = lo + h;
-            let mut s = 0.0;
-            match CELL_N[k] {
-                4 => {
-                    for (x, w) in GL4_X.iter().zip(GL4_W.iter()) {
-                        s += w * (f(mid - h * x) + f(mid + h * x));
-                    }
-                }
-                5 => {
-                    s += GL5_W[0] * f(mid);
-                    for (x, w) in GL5_X[1..].iter().zip(GL5_W[1..].iter()) {
-                        s += w * (f(mid - h * x) + f(mid + h * x));
-                    }
-                }
-                _ => {
-                    for (x, w) in GL6_X.iter().zip(GL6_W.iter()) {
-                        s += w * (f(mid - h * x) + f(mid + h * x));
-                    }
-                }
-            }
-            total += h * s;
-            k += 1;
-        }
-        total
-    }
-
-    /// Barometric (90-105 km) and diffusion (above 105 km, H above 500 km) integration and the
-    /// seasonal-latitudinal corrections (TM eqs. 1-10, 26-31, 41-45).
-    pub(super) fn jacchia(
-        z: f64,
-        lat: f64,
-        t_inf: f64,
-        sun: &SolarAngles,
-        flavor: MetFlavor,
-    ) -> MetOutput {
-        let jeod = flavor == MetFlavor::Jeod;
-        let prof = Profile::new(t_inf, flavor);
-        let t_z = prof.temp_reference(z);
-
-        // Barometric equation to min(z, 105 km) (eq. 1), km -> m in the exponent.
-        let z1 = z.min(105.0);
-        let t1 = prof.temp_reference(z1);
-        let m1 = mol_weight_low(z1);
-        let i1 = integrate_g_over_t(0, z1, &prof, true) * 1000.0 / R_GAS;
-        let rho1 = RHO_T_OVER_M_90 * m1 / t1 * (-i1).exp();
-
-        // Partition functions at z1 (eqs. 2-4).
-        let q_ar = if jeod { 0.0093432 } else { 0.009343 };
-        let nd = AVOGADRO * rho1;
-        let nominal = nd / M_SEA_LEVEL;
-        let actual = nd / m1;
-        let mut n = [
-            Q_N2 * nominal,
-            actual * (m1 / M_SEA_LEVEL * (1.0 + Q_O2) - 1.0),
-            2.0 * actual * (1.0 - m1 / M_SEA_LEVEL),
-            q_ar * nominal,
-            Q_HE * nominal,
-            if jeod { 1.0 } else { 1.0e6 }, // H "negligible" below 500 km
-        ];
-
-        let mut rho = rho1;
-        let mut m_mean = m1;
-        if z > 105.0 {
-            // Diffusion equation from 105 km (eq. 5).
-            let i2 = integrate_g_over_t(1, z, &prof, false) * 1000.0 / R_GAS;
-            let ratio = t1 / t_z;
-            for (k, nk) in n.iter_mut().enumerate().take(5) {
-                *nk *= ratio * (-SPECIES_M[k] * i2).exp();
-            }
-            n[4] *= ratio.powf(ALPHA_HE);
-            if z > 500.0 {
-                // Hydrogen from 500 km (eq. 6): JEOD and the program use T(500 km), the TM text T_inf.
-                let t500 = prof.temp_reference(500.0);
-                let lt = if jeod { t500 } else { t_inf }.log10();
-                let n500 = 10f64.powf(79.13 - 39.40 * lt + 5.5 * lt * lt); // cm^-3 -> m^-3: +6
-                let i3 = integrate_g_over_t(6, z, &prof, false) * 1000.0 / R_GAS;
-                n[5] = n500 * (t500 / t_z) * (-SPECIES_M[5] * i3).exp();
-            }
-            if jeod {
-                for nk in n.iter_mut() {
-                    *nk = nk.max(1.0);
-                }
-            }
-            // Eqs. 8, 9.
-            let mut mass = 0.0;
-            let mut count = 0.0;
-            for k in 0..6 {
-                mass += SPECIES_M[k] * n[k];
-                count += n[k];
-            }
-            rho = mass / AVOGADRO;
-            m_mean = mass / count;
-        }
-
-        if z <= 170.0 {
-            // Lower-thermosphere seasonal-latitudinal variation (eqs. 26-28); density only.
-            let dz = z - 90.0;
-            let s = 0.014 * dz * (-0.0013 * dz * dz).exp();
-            let p = if jeod {
-                (TAU * sun.day_of_year / YEAR_DAYS + 1.72).sin()
-            } else {
-                (TAU * (sun.day_of_year + 100.0) / YEAR_DAYS).sin()
-            };
-            let sl = lat.sin();
-            let mut dlog = s * p * sl * sl;
-            if lat < 0.0 {
-                dlog = -dlog;
-            }
-            rho *= 10f64.powf(dlog);
-        } else if z > Z_FAIR {
-            // He seasonal-latitudinal variation (eq. 29), faired in log between 440 and 500 km
-            // (eqs. 30-31).
-            let (eps, s3, m_he) = if jeod {
-                (0.4091, 0.35355, 6.646e-27)
-            } else {
-                (
-                    sun.obliquity_rad,
-                    FRAC_PI_4.sin().powi(3),
-                    SPECIES_M[4] / AVOGADRO,
-                )
-            };
-            let a = (0.65 * sun.declination_rad / eps).abs();
-            let mut b = 0.5 * lat;
-            if sun.declination_rad < 0.0 {
-                b = -b;
-            }
-            let dlog_he = a * ((FRAC_PI_4 - b).sin().powi(3) - s3);
-            let he2 = n[4] * 10f64.powf(dlog_he);
-            let rho2 = rho + m_he * (he2 - n[4]);
-            if z >= 500.0 {
-                rho = rho2;
-                n[4] = he2;
-            } else {
-                let c = ((z - Z_FAIR) * (FRAC_PI_2 / (500.0 - Z_FAIR)))
-                    .cos()
-                    .powi(2);
-                rho = rho2 * (rho / rho2).powf(c);
-                n[4] = he2 * (n[4] / he2).powf(c);
-            }
-        }
-
-        // Thermodynamic quantities (eqs. 41-45); M as computed before the corrections, as in the
-        // MET program.
-        let g = gravity_mps2(z);
-        let p = rho * R_GAS * t_z / m_mean;
-        let hp = p / (rho * g);
-        let mono = n[2] + n[3] + n[4] + n[5];
-        let di = n[0] + n[1];
-        let gamma = (1.67 * mono + 1.4 * di) / (mono + di);
-        let cv = hp * g / ((gamma - 1.0) * t_z);
-        MetOutput {
-            density_kgpm3: rho,
-            log10_density: rho.log10(),
-            temperature_k: t_z,
-            exospheric_temp_k: t_inf,
-            mean_molecular_weight: m_mean,
-            pressure_pa: p,
-            n_n2_m3: n[0],
-            n_o2_m3: n[1],
-            n_o_m3: n[2],
-            n_ar_m3: n[3],
-            n_he_m3: n[4],
-            n_h_m3: n[5],
-            gravity_mps2: g,
-            ratio_specific_heats: gamma,
-            pressure_scale_height_m: hp,
-            cp: gamma * cv,
-            cv,
-            sun: *sun,
-        }
     }
 }
 

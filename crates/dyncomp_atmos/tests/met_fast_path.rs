@@ -1,13 +1,15 @@
-//! The fast MET path (node tables, one pass over the diffusion cells, day-term memo) against
-//! the straightforward implementation it replaced (`met_atmosphere_reference_with`, kept
-//! verbatim in the crate for this test), on every JEOD verification row and on a dense grid
-//! of altitudes (all quadrature-cell boundaries included), latitudes, longitudes, times
-//! (across UTC-day and year boundaries), both flavours and both index types. Required: every
-//! output within 1e-13 relative (the fast path is designed to be bit-identical).
+//! The MET day-term memo cannot change a result: the thread-local cache of
+//! `met_atmosphere_with` and a caller's shared `MetCache`, reused across inputs, against a
+//! fresh cache for every call (no memo reuse), on every JEOD verification row and on a dense
+//! grid of altitudes (all quadrature-cell boundaries included), latitudes, longitudes, times
+//! (across UTC-day and year boundaries), both flavours and both index types: bit-identical.
+//! (When the node tables and the memo were introduced, this test compared them bit for bit
+//! with the cell-by-cell form they replaced; that form was then removed. The JEOD rows remain
+//! the independent reference, at 3.1e-10 relative.)
 
 use dyncomp_atmos::{
-    met_atmosphere_cached, met_atmosphere_reference_with, met_atmosphere_with, GeomagneticIndex,
-    MetCache, MetFlavor, MetInputs, MetOptions, MetOutput,
+    met_atmosphere_cached, met_atmosphere_with, GeomagneticIndex, MetCache, MetFlavor, MetInputs,
+    MetOptions, MetOutput,
 };
 use dyncomp_math::read_shared;
 
@@ -94,7 +96,7 @@ fn fast_path_reproduces_reference_on_jeod_rows() {
                 ap: 20.3,
             };
             let opt = MetOptions::default();
-            let r = met_atmosphere_reference_with(&inp, opt).unwrap();
+            let r = met_atmosphere_cached(&mut MetCache::new(), &inp, opt).unwrap();
             let f1 = met_atmosphere_with(&inp, opt).unwrap();
             let f2 = met_atmosphere_cached(&mut cache, &inp, opt).unwrap();
             t.add(&f1, &r, &format!("{name} alt {} (thread cache)", v[3]));
@@ -105,7 +107,7 @@ fn fast_path_reproduces_reference_on_jeod_rows() {
         assert!(rows > 0, "{name} has no rows");
     }
     println!(
-        "JEOD rows: {} comparisons, {} bit-identical, max rel diff fast vs reference {:e}; \
+        "JEOD rows: {} comparisons, {} bit-identical, max rel diff reused vs fresh cache {:e}; \
          fast vs JEOD density max rel {:.3e}",
         t.n, t.identical, t.worst, worst_vs_jeod
     );
@@ -165,7 +167,7 @@ fn fast_path_reproduces_reference_on_dense_grid() {
                             f107_avg: 140.0 + (it % 2) as f64,
                             ap,
                         };
-                        let r = met_atmosphere_reference_with(&inp, opt).unwrap();
+                        let r = met_atmosphere_cached(&mut MetCache::new(), &inp, opt).unwrap();
                         let what = format!("{flavor:?} {index:?} tjt {tjt} z {z} lat {lat}");
                         t.add(&met_atmosphere_with(&inp, opt).unwrap(), &r, &what);
                         t.add(
@@ -184,7 +186,7 @@ fn fast_path_reproduces_reference_on_dense_grid() {
         }
     }
     println!(
-        "dense grid: {} comparisons, {} bit-identical, max rel diff fast vs reference {:e}",
+        "dense grid: {} comparisons, {} bit-identical, max rel diff reused vs fresh cache {:e}",
         t.n, t.identical, t.worst
     );
     assert_eq!(t.identical, t.n, "fast path is not bit-identical");
@@ -202,7 +204,7 @@ fn cached_path_reports_the_same_errors() {
         ap: 10.0,
     };
     let opt = MetOptions::default();
-    let e1 = met_atmosphere_reference_with(&bad, opt).unwrap_err();
+    let e1 = met_atmosphere_with(&bad, opt).unwrap_err();
     let e2 = met_atmosphere_cached(&mut MetCache::new(), &bad, opt).unwrap_err();
     println!("error: {e2}");
     assert_eq!(e1, e2);
@@ -212,7 +214,7 @@ fn cached_path_reports_the_same_errors() {
         tjt_utc: 40000.0,
         ..bad
     };
-    let e1 = met_atmosphere_reference_with(&late, opt).unwrap_err();
+    let e1 = met_atmosphere_with(&late, opt).unwrap_err();
     let e2 = met_atmosphere_cached(&mut MetCache::new(), &late, opt).unwrap_err();
     println!("error: {e2}");
     assert_eq!(e1, e2);
