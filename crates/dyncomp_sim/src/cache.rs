@@ -1,13 +1,12 @@
-//! Process-wide cache of the data files a run loads (DE405 coefficients, ICGEM fields): a
-//! second run in the same process (the suite, a benchmark repeat, a sweep) reuses them
-//! instead of reading ~25 MB of DE405 again. Entries are keyed by path, length and
+//! Process-wide cache of the ICGEM gravity fields a run loads: a second run in the same
+//! process (the suite, a benchmark repeat, a sweep) reuses the parsed field. (DE405 is not
+//! cached: a run reads only the records covering its span, `De405::from_dir_span`.) Entries are keyed by path, length and
 //! modification time, so an edited file is read afresh. Results are identical either way:
 //! the cached objects are immutable.
 
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::SystemTime;
 
-use dyncomp_ephem::De405;
 use dyncomp_gravity::GravityField;
 
 /// Identity of a file or directory on disk: path, length, modification time.
@@ -22,20 +21,6 @@ fn key(path: &str) -> Key {
         meta.as_ref().map_or(0, |m| m.len()),
         meta.and_then(|m| m.modified().ok()),
     )
-}
-
-/// The DE405 directory's key: the directory and its Sun, Moon and EMB files.
-fn de405_key(dir: &str) -> Vec<Key> {
-    [
-        "",
-        "/jpl-sun.npy",
-        "/jpl-moon.npy",
-        "/jpl-earthmoon.npy",
-        "/constants.npy",
-    ]
-    .iter()
-    .map(|f| key(&format!("{dir}{f}")))
-    .collect()
 }
 
 fn get_or_load<K: PartialEq + Clone, T: Clone, E>(
@@ -57,12 +42,6 @@ fn get_or_load<K: PartialEq + Clone, T: Clone, E>(
     g.retain(|(kk, _)| *kk != k);
     g.push((k, v.clone()));
     Ok(v)
-}
-
-/// DE405 of `dir`, loaded once per process (a `De405` clone shares the coefficient arrays).
-pub fn de405(dir: &str) -> Result<De405, dyncomp_ephem::EphemError> {
-    static CACHE: Cache<Vec<Key>, De405> = OnceLock::new();
-    get_or_load(&CACHE, de405_key(dir), || De405::from_dir(dir))
 }
 
 /// The parsed ICGEM field of `path`, parsed once per process.

@@ -12,6 +12,7 @@ use dyncomp_atmos::MET_TOP_ALTITUDE_M;
 use dyncomp_dynamics::{
     quat_from_transform, quat_normalize, quat_to_transform, rk4_step, Dop853, Dop853Settings,
 };
+use dyncomp_ephem::De405;
 use dyncomp_frames::{
     check_ellipsoid, euler_to_matrix, geodetic_from_ecef, lvlh_from_rv, matrix_to_euler,
     EulerSequence, NutationFit, ParityEarthOrientation,
@@ -277,10 +278,19 @@ fn build_env(cfg: &ScenarioConfig) -> Result<Env, SimError> {
     };
     let need_ephem = cfg.gravity.sun.enabled || cfg.gravity.moon.enabled;
     let ephem = match &cfg.ephemeris_dir {
-        Some(dir) => Some(crate::cache::de405(dir).map_err(|e| SimError::Data {
-            path: dir.clone(),
-            reason: e.to_string(),
-        })?),
+        // Only the records covering the run (with a day of margin for stages past the end):
+        // bit-identical to the whole file, and ~0.1 ms instead of tens of ms to load.
+        Some(dir) => Some(
+            De405::from_dir_span(
+                dir,
+                time.jd_tt(0.0).jd() - 1.0,
+                time.jd_tt(cfg.duration_s).jd() + 1.0,
+            )
+            .map_err(|e| SimError::Data {
+                path: dir.clone(),
+                reason: e.to_string(),
+            })?,
+        ),
         None if need_ephem => {
             return Err(invalid(
                 cfg,
