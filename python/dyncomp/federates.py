@@ -154,12 +154,10 @@ def run_analytic(scenario: Scenario, gravity_field: str | None = None) -> Federa
     st = cfg["initial_state"]
     cols = propagate(mu, np.array(st["r_j2000_m"]), np.array(st["v_j2000_mps"]), t)
     tc = cfg["time"]
-    y, mo, d, h, mi = tc["epoch_utc_ymdhm"]
-    jd0 = _jd_from_calendar(y, mo, d)
-    day_frac_s = h * 3600.0 + mi * 60.0 + tc["epoch_utc_sec"]
-    timescale = eo.FixedOffsetTime(
-        jd_utc0=jd0,
-        tai_minus_utc_s=tc["tai_minus_utc_s"] + day_frac_s,
+    timescale = eo.FixedOffsetTime.from_calendar(
+        tuple(tc["epoch_utc_ymdhm"]),
+        tc["epoch_utc_sec"],
+        tai_minus_utc_s=tc["tai_minus_utc_s"],
         ut1_minus_tai_s=tc["ut1_minus_tai_s"],
         tt_minus_tai_s=tc["tt_minus_tai_s"],
     )
@@ -190,15 +188,6 @@ def run_analytic(scenario: Scenario, gravity_field: str | None = None) -> Federa
     meta["constants"] = constants
     meta["constants_end"] = dict(constants)
     return FederateLog(columns=cols, meta=meta)
-
-
-def _jd_from_calendar(year: int, month: int, day: int) -> float:
-    """Julian date of 0h of a Gregorian calendar date (Fliegel & Van Flandern, 1968)."""
-    a = (14 - month) // 12
-    y = year + 4800 - a
-    m = month + 12 * a - 3
-    jdn = day + (153 * m + 2) // 5 + 365 * y + y // 4 - y // 100 + y // 400 - 32045
-    return jdn - 0.5
 
 
 FEDERATES: dict[str, FederateInfo] = {

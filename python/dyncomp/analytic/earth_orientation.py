@@ -20,22 +20,46 @@ SECONDS_PER_DAY = 86400.0
 class FixedOffsetTime:
     """Time scales with fixed offsets, as a SIM_dyncomp scenario defines them.
 
-    ``jd_utc0`` is the UTC Julian date of t = 0 (a whole or half day keeps it exact in one
-    double); simulation time t runs uniformly with TAI.
+    ``jd_utc0`` is the UTC Julian date of 0h of the epoch's day (a half day, exact in one
+    double) and ``epoch_utc_sod_s`` the UTC seconds of day of t = 0; simulation time t runs
+    uniformly with TAI. Two-part dates (day, fraction) keep full precision.
     """
 
     jd_utc0: float
+    epoch_utc_sod_s: float
     tai_minus_utc_s: float
     ut1_minus_tai_s: float
     tt_minus_tai_s: float
 
+    @classmethod
+    def from_calendar(
+        cls,
+        ymdhm: tuple[int, int, int, int, int],
+        sec: float,
+        tai_minus_utc_s: float,
+        ut1_minus_tai_s: float,
+        tt_minus_tai_s: float,
+    ) -> FixedOffsetTime:
+        """From the UTC calendar epoch; the Julian day number comes from erfa.cal2jd."""
+        y, mo, d, h, mi = ymdhm
+        djm0, djm = erfa.cal2jd(y, mo, d)
+        return cls(
+            float(djm0 + djm),
+            h * 3600.0 + mi * 60.0 + sec,
+            tai_minus_utc_s,
+            ut1_minus_tai_s,
+            tt_minus_tai_s,
+        )
+
+    def _two_part(self, t_s: np.ndarray, offset_s: float) -> tuple[np.ndarray, np.ndarray]:
+        seconds = t_s + (self.epoch_utc_sod_s + offset_s)
+        return np.full_like(t_s, self.jd_utc0), seconds / SECONDS_PER_DAY
+
     def jd_tt(self, t_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        off = self.tai_minus_utc_s + self.tt_minus_tai_s
-        return np.full_like(t_s, self.jd_utc0), (t_s + off) / SECONDS_PER_DAY
+        return self._two_part(t_s, self.tai_minus_utc_s + self.tt_minus_tai_s)
 
     def jd_ut1(self, t_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        off = self.tai_minus_utc_s + self.ut1_minus_tai_s
-        return np.full_like(t_s, self.jd_utc0), (t_s + off) / SECONDS_PER_DAY
+        return self._two_part(t_s, self.tai_minus_utc_s + self.ut1_minus_tai_s)
 
 
 def earth_orientation(time: FixedOffsetTime, t_s: np.ndarray) -> dict[str, np.ndarray]:
