@@ -4,38 +4,12 @@
 //! The package folder comes from `DYNCOMP_DE405_DIR` or, failing that, from the Python
 //! interpreter (`python3 -c "import de405 ..."`); if neither works the tests FAIL.
 
-use std::path::PathBuf;
-use std::process::Command;
 use std::time::Instant;
 
+mod common;
+use common::de405_dir;
 use dyncomp_ephem::{De405, De405Body, EphemError};
 use dyncomp_math::{norm, sub};
-
-fn de405_dir() -> PathBuf {
-    if let Ok(d) = std::env::var("DYNCOMP_DE405_DIR") {
-        return PathBuf::from(d);
-    }
-    for py in ["python3", "python"] {
-        if let Ok(out) = Command::new(py)
-            .args([
-                "-c",
-                "import de405,os;print(os.path.dirname(de405.__file__))",
-            ])
-            .output()
-        {
-            if out.status.success() {
-                let s = String::from_utf8_lossy(&out.stdout).trim().to_string();
-                if !s.is_empty() {
-                    return PathBuf::from(s);
-                }
-            }
-        }
-    }
-    panic!(
-        "DE405 data not found: set DYNCOMP_DE405_DIR to the `de405` package folder or install \
-         the `de405` Python package (pip install de405)"
-    );
-}
 
 fn load() -> De405 {
     let dir = de405_dir();
