@@ -1,37 +1,43 @@
 """Shared test fixtures.
 
-Reference data lives in ``../shared`` beside the repository (or wherever ``DYNCOMP_SHARED``
-points). It is never copied into the repo; a test that needs it and cannot find it fails
-with the reason, it does not skip.
+Reference data lives in the repository: the package's data folder ``python/dyncomp/data``
+(gravity fields, JEOD's logged rows, MET tables, the nutation table, the Trick sample; each
+file listed with its provenance and sha256 in ``python/dyncomp/data/registry.toml``) and the
+spec tables the catalogue is checked against in ``tests/data/spec``. A test that needs a file
+and cannot find it fails with the reason, it does not skip.
 """
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
+DATA = REPO / "python" / "dyncomp" / "data"
+SPEC = REPO / "tests" / "data" / "spec"
 
 
-def shared_dir() -> Path:
-    """The shared reference-data folder; raises with a reason when it is missing."""
-    p = Path(os.environ.get("DYNCOMP_SHARED", REPO.parent / "shared")).resolve()
-    if not (p / "reference").is_dir():
-        raise FileNotFoundError(
-            f"reference data folder not found at {p}: set DYNCOMP_SHARED to the folder "
-            "holding reference/, data/ and spec/ (the project's shared/ folder)"
-        )
-    return p
+def data_dir() -> Path:
+    """The repository's data folder; raises with a reason when it is missing."""
+    if not (DATA / "jeod").is_dir():
+        raise FileNotFoundError(f"the repository's data folder is missing: {DATA}")
+    return DATA
+
+
+def spec_dir() -> Path:
+    """The spec tables (SCENARIOS.md, CRITERIA.md, LOG_SCHEMA.md) the tests check against."""
+    if not (SPEC / "SCENARIOS.md").is_file():
+        raise FileNotFoundError(f"the spec tables are missing: {SPEC}")
+    return SPEC
 
 
 @pytest.fixture(scope="session")
-def shared() -> Path:
-    return shared_dir()
+def data() -> Path:
+    """``python/dyncomp/data``: gravity/, jeod/, met/, rnp/, trick/."""
+    return data_dir()
 
 
-@pytest.fixture(scope="session", autouse=True)
-def _data_search_path() -> None:
-    """Point the gravity-field search path at ../shared/data/gravity for the tests."""
-    os.environ.setdefault("DYNCOMP_DATA", str(shared_dir() / "data" / "gravity"))
+@pytest.fixture(scope="session")
+def spec() -> Path:
+    return spec_dir()

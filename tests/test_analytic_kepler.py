@@ -22,7 +22,7 @@ def _jeod_positions(path):
     return t, r
 
 
-def test_kepler_reproduces_jeod_point_mass_runs(shared):
+def test_kepler_reproduces_jeod_point_mass_runs(data):
     """RUN_8A/9A/10A (typical orbit, no force on the CM) and RUN_5C (elliptical) are two-body
     orbits in JEOD: Kepler with GGM05C's mu must reproduce them far inside the paper's 1e-3 m."""
     for run, (r0, v0), tol in (
@@ -31,7 +31,7 @@ def test_kepler_reproduces_jeod_point_mass_runs(shared):
         ("RUN_10A", TYPICAL, 1e-5),
         ("RUN_5C", ELLIPTICAL, 5e-5),
     ):
-        t, r_jeod = _jeod_positions(shared / "reference" / "jeod" / f"{run}_log_state_ASCII.csv")
+        t, r_jeod = _jeod_positions(data / "jeod" / f"{run}_log_state_ASCII.csv")
         cols = propagate(MU_GGM05C, np.array(r0), np.array(v0), t)
         r = np.stack([cols[f"r_j2000_{a}_m"] for a in "xyz"], axis=1)
         err = np.linalg.norm(r - r_jeod, axis=1).max()

@@ -23,8 +23,8 @@ TJT_VERIF = 11544.0 + (1 * 3600 + 31 * 60 + 48.0) / 86400.0
 TABLES = ["met_t01_gram", "met_t01_jac", "met_t02_gram", "met_t02_jac"]
 
 
-def _rows(shared, name):
-    path = shared / "reference" / "met" / f"{name}.csv"
+def _rows(data, name):
+    path = data / "met" / f"{name}.csv"
     with open(path, newline="") as fh:
         rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(fh)]
     assert rows, f"{path} has no rows"
@@ -32,8 +32,8 @@ def _rows(shared, name):
 
 
 @pytest.mark.parametrize("name", TABLES)
-def test_every_jeod_row(shared, name):
-    rows = _rows(shared, name)
+def test_every_jeod_row(data, name):
+    rows = _rows(data, name)
     out = _core.met_atmosphere_vec(
         [r["alt"] for r in rows],
         [r["lat"] for r in rows],
@@ -59,9 +59,9 @@ def test_every_jeod_row(shared, name):
     assert bad.size == 0, [(rows[i]["t"], rows[i]["alt"], rel_rho[i], rel_t[i]) for i in bad]
 
 
-def _sample(shared):
+def _sample(data):
     vals = {}
-    path = shared / "data" / "met" / "MET_V2_TM_sample_calculation.txt"
+    path = data / "met" / "MET_V2_TM_sample_calculation.txt"
     for line in path.read_text().splitlines():
         if line.startswith("#") or not line.strip():
             continue
@@ -77,8 +77,8 @@ def _ulp(s: str) -> float:
     return 10.0 ** (int(exp or 0) - decimals)
 
 
-def test_tm_sample_calculation(shared):
-    v = _sample(shared)
+def test_tm_sample_calculation(data):
+    v = _sample(data)
     # 1969-01-20 19:11 UTC; JD 2440241.5 (1969-01-20 0h) is TJT 241.
     tjt = 241.0 + (float(v["hour_utc"]) * 60 + float(v["minute_utc"])) / 1440.0
     out = _core.met_atmosphere(
@@ -293,11 +293,11 @@ def _geodetic(x, y, z, a=6378137.0, f=1 / 298.257223563):
     return lat, lon, p / math.cos(lat) - n
 
 
-def test_jeod_run_6b_logged_density(shared):
+def test_jeod_run_6b_logged_density(data):
     # RUN_6B: epoch 2007-11-20 00:00:00 UTC (TJT 14424.0, SCENARIOS sec. 2, no leap second
     # in the run), mean solar level F10.7 = F10.7avg = 128.8, Ap = 15.7 (sec. 6). Vehicle
     # position from JEOD's aero log, Earth-fixed via JEOD's logged T_pfix at the same time.
-    ref = shared / "reference" / "jeod"
+    ref = data / "jeod"
     with open(ref / "RUN_6B_log_aero.csv", newline="") as fh:
         aero = list(csv.DictReader(fh))
     with open(ref / "RUN_6B_log_Earth_RNP_ascii.csv", newline="") as fh:

@@ -20,6 +20,8 @@ from dyncomp.catalogue import (
     write_text_atomic,
 )
 
+SPEC_DIR = Path(__file__).resolve().parent / "data" / "spec"
+
 REPO = Path(__file__).resolve().parents[1]
 
 EXPECTED_IDS = [
@@ -200,8 +202,8 @@ def _elements(mu: float, r: np.ndarray, v: np.ndarray) -> dict[str, float]:
     }
 
 
-def _derived_table(shared: Path) -> dict[str, dict[str, str]]:
-    text = (shared / "spec" / "SCENARIOS.md").read_text()
+def _derived_table(data: Path) -> dict[str, dict[str, str]]:
+    text = (SPEC_DIR / "SCENARIOS.md").read_text()
     sec = text[text.index("### 10.1") : text.index("### 10.2")]
     rows = {}
     for line in sec.splitlines():
@@ -224,8 +226,8 @@ def _half_ulp(text: str) -> float:
 
 
 @pytest.mark.parametrize("sid,orbit", [("RUN_2", "typical"), ("RUN_5B", "elliptical")])
-def test_orbit_elements_match_scenarios_10_1(shared, sid, orbit):
-    table = _derived_table(shared)[orbit]
+def test_orbit_elements_match_scenarios_10_1(data, sid, orbit):
+    table = _derived_table(data)[orbit]
     st = load_scenario(sid).settings["initial_state"]
     assert st["orbit"] == orbit
     # SCENARIOS.md derives with mu = 3.98600436e14 (GEM-T1)
@@ -338,8 +340,8 @@ def _expected_models(
     return req, [m for m in req if m not in dyn]
 
 
-def _run_table(shared: Path) -> dict[str, dict[str, str]]:
-    text = (shared / "spec" / "SCENARIOS.md").read_text()
+def _run_table(data: Path) -> dict[str, dict[str, str]]:
+    text = (SPEC_DIR / "SCENARIOS.md").read_text()
     sec = text[text.index("## 12. Per-run table") : text.index("### Checkpoint")]
     rows = [
         [c.strip().replace("**", "") for c in ln.strip().strip("|").split("|")]
@@ -349,10 +351,10 @@ def _run_table(shared: Path) -> dict[str, dict[str, str]]:
     return {r[0]: dict(zip(rows[0], r, strict=True)) for r in rows[1:] if r[0].startswith("RUN_")}
 
 
-def test_required_models_follow_the_run_table(shared):
+def test_required_models_follow_the_run_table(data):
     """Every run of SCENARIOS.md sec. 12: the required and logged-only models derived from the
     table's physics columns (Earth grav, Sun/Moon, GG torque, drag, forces / torques)."""
-    table = _run_table(shared)
+    table = _run_table(data)
     assert len(table) == 26, f"SCENARIOS.md sec. 12: expected 26 runs, found {len(table)}"
     for run, row in table.items():
         grav = row["Earth grav"]
@@ -391,9 +393,9 @@ def test_model_vocabulary_is_the_engines():
 # --- data files -----------------------------------------------------------------------------
 
 
-def test_gfc_headers_and_field_lookup(shared):
-    h05 = read_gfc_header(shared / "data" / "gravity" / "GGM05C_8x8_truncated.gfc")
-    h1 = read_gfc_header(shared / "data" / "gravity" / "GEMT1.gfc")
+def test_gfc_headers_and_field_lookup(data):
+    h05 = read_gfc_header(data / "gravity" / "GGM05C_8x8_truncated.gfc")
+    h1 = read_gfc_header(data / "gravity" / "GEMT1.gfc")
     print(h05, h1)
     assert (h05.max_degree, h05.earth_gravity_constant, h05.radius) == (
         8,
@@ -441,8 +443,8 @@ def test_missing_gravity_field_says_what_and_where(tmp_path, monkeypatch):
     load_scenario("RUN_2").to_engine_config("reference")
 
 
-def test_degree_above_max_degree(tmp_path, monkeypatch, shared):
-    src = (shared / "data" / "gravity" / "GGM05C_8x8_truncated.gfc").read_text()
+def test_degree_above_max_degree(tmp_path, monkeypatch, data):
+    src = (data / "gravity" / "GGM05C_8x8_truncated.gfc").read_text()
     (tmp_path / "GGM05C.gfc").write_text(src.replace("max_degree                8", "max_degree 4"))
     monkeypatch.setenv("DYNCOMP_DATA", str(tmp_path))
     with pytest.raises(DyncompInputError) as exc:
@@ -469,12 +471,12 @@ def test_write_text_atomic(tmp_path):
     assert mode == 0o666 & ~umask
 
 
-def test_override_with_a_field_unknown_to_the_catalogue(tmp_path, monkeypatch, shared):
+def test_override_with_a_field_unknown_to_the_catalogue(tmp_path, monkeypatch, data):
     # a field known only by its file: mu and R come from the .gfc header
-    src = (shared / "data" / "gravity" / "GEMT1.gfc").read_text()
+    src = (data / "gravity" / "GEMT1.gfc").read_text()
     src = src.replace("3.98600436e+14", "3.9860044e+14").replace("6378137.0", "6378140.0", 1)
     (tmp_path / "TESTFIELD_v1.gfc").write_text(src)
-    monkeypatch.setenv("DYNCOMP_DATA", f"{tmp_path}{os.pathsep}{shared / 'data' / 'gravity'}")
+    monkeypatch.setenv("DYNCOMP_DATA", f"{tmp_path}{os.pathsep}{data / 'gravity'}")
     cfg = load_scenario("RUN_2").to_engine_config("reference", gravity_field="TESTFIELD")
     print(cfg["gravity"])
     assert cfg["gravity"]["field"] is None
@@ -484,14 +486,14 @@ def test_override_with_a_field_unknown_to_the_catalogue(tmp_path, monkeypatch, s
     assert Path(cfg["gravity"]["field"]["path"]).name == "TESTFIELD_v1.gfc"
 
 
-def test_registered_data_dir_hook(tmp_path, monkeypatch, shared):
+def test_registered_data_dir_hook(tmp_path, monkeypatch, data):
     from dyncomp.catalogue import datapath
 
     monkeypatch.setenv("DYNCOMP_DATA", str(tmp_path / "empty"))
     monkeypatch.setattr(datapath, "_registered_dirs", [])
     with pytest.raises(DyncompInputError):
         load_scenario("RUN_3B").to_engine_config("reference")
-    datapath.register_data_dir(shared / "data" / "gravity")
+    datapath.register_data_dir(data / "gravity")
     print("search path:", datapath.data_search_path())
     cfg = load_scenario("RUN_3B").to_engine_config("reference")
     assert Path(cfg["gravity"]["field"]["path"]).name == "GGM05C_8x8_truncated.gfc"

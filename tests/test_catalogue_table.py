@@ -12,9 +12,11 @@ import pytest
 
 from dyncomp.catalogue import load_scenario
 
+SPEC_DIR = Path(__file__).resolve().parent / "data" / "spec"
 
-def _spec(shared: Path) -> str:
-    return (shared / "spec" / "SCENARIOS.md").read_text()
+
+def _spec() -> str:
+    return (SPEC_DIR / "SCENARIOS.md").read_text()
 
 
 def _section(text: str, start: str, end: str) -> str:
@@ -43,8 +45,8 @@ def _brackets(s: str) -> list[list[float]]:
 
 
 @pytest.fixture(scope="module")
-def spec(shared):
-    return _spec(shared)
+def spec():
+    return _spec()
 
 
 @pytest.fixture(scope="module")

@@ -102,7 +102,7 @@ def test_suite_names_the_missing_data_file_and_runs_the_rest(tmp_path, monkeypat
     assert all(o["status"] == "PASS" for o in summary["overview"])
 
 
-def test_suite_against_jeod_rows(tmp_path, shared, capsys):
+def test_suite_against_jeod_rows(tmp_path, data, capsys):
     """With --jeod-dir the reference federates are compared with JEOD's state rows (all rows)
     and with JEOD's state + Earth-RNP rows (the common rows): there RUN_3B's planet-fixed
     position, derived from JEOD's own T_j2000_to_ecef and r_j2000, passes the paper's 0.1 m.
@@ -117,7 +117,7 @@ def test_suite_against_jeod_rows(tmp_path, shared, capsys):
             "RUN_3B",
             "RUN_9A",
             "--jeod-dir",
-            str(shared / "reference" / "jeod"),
+            str(data / "jeod"),
         ]
     )
     out = capsys.readouterr().out
@@ -151,14 +151,14 @@ def test_suite_against_jeod_rows(tmp_path, shared, capsys):
     assert {(c["scenario"], c in merged) for c in inc} == {("RUN_3B", False)}
 
 
-def test_suite_merges_jeod_aero_rows_of_run_6b(tmp_path, shared, capsys):
+def test_suite_merges_jeod_aero_rows_of_run_6b(tmp_path, data, capsys):
     """RUN_6B: JEOD's density (aero file) is compared on the rows common to the state, RNP and
     aero files; the density must agree to the paper's density tolerance (TC5, 1e-13 kg/m^3)
     and the planet-fixed position to RUN_6B's position tolerance (0.1 m)."""
     code = main(
         [
             *("suite", "--out", str(tmp_path), "--scenarios", "RUN_6B"),
-            *("--jeod-dir", str(shared / "reference" / "jeod")),
+            *("--jeod-dir", str(data / "jeod")),
         ]
     )
     out = capsys.readouterr().out
@@ -199,10 +199,10 @@ def test_suite_refuses_a_wrong_jeod_dir(tmp_path, capsys):
     assert not (tmp_path / "o1").exists() and not (tmp_path / "o2").exists()
 
 
-def test_suite_says_which_scenarios_had_no_jeod_rows(tmp_path, shared, capsys):
+def test_suite_says_which_scenarios_had_no_jeod_rows(tmp_path, data, capsys):
     """A valid --jeod-dir without rows of a requested scenario: the suite runs it, compares it
     with nothing from JEOD and says so."""
-    jeod = shared / "reference" / "jeod"
+    jeod = data / "jeod"
     code = main(["suite", "--out", str(tmp_path), "--scenarios", "RUN_2", "--jeod-dir", str(jeod)])
     out = capsys.readouterr().out
     print(out[-400:])

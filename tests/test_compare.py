@@ -298,8 +298,8 @@ def test_attitude_per_axis_and_rotation_angle():
     assert by["attitude_j2000_rpy"].value == pytest.approx(0.02, abs=1e-9)
 
 
-def test_tc10_uses_pyr_and_lvlh(shared: Path):
-    d = shared / "reference" / "jeod"
+def test_tc10_uses_pyr_and_lvlh(data: Path):
+    d = data / "jeod"
     a = import_jeod_csv(d / "RUN_10A_log_state_ASCII.csv", "RUN_10A")
     b = _rotated(a, 2, 0.2)
     res = compare_logs(a, b)
@@ -315,9 +315,9 @@ def test_tc10_uses_pyr_and_lvlh(shared: Path):
     assert by["attitude_j2000_pyr"].status == FAIL
 
 
-def test_jeod_runs_9a_9c_rotation_equal(shared: Path):
+def test_jeod_runs_9a_9c_rotation_equal(data: Path):
     """CRITERIA.md: 9C must equal 9A in rotation (the translation differs)."""
-    d = shared / "reference" / "jeod"
+    d = data / "jeod"
     a = import_jeod_csv(d / "RUN_9A_log_state_ASCII.csv", "RUN_9A")
     c = import_jeod_csv(d / "RUN_9C_log_state_ASCII.csv", "RUN_9C")
     res = compare_logs(a, c, "TC9")

@@ -1,4 +1,4 @@
-"""Earth orientation and attitude conventions vs the rows JEOD logged (shared/reference/jeod).
+"""Earth orientation and attitude conventions vs the rows JEOD logged (data/reference/jeod).
 
 RUN_6B_log_Earth_RNP_ascii.csv: P, N, R are stored transposed, Tpfix conventional, eq_equi in
 seconds of time (COLUMNS.md). Epoch 2007-11-20 00:00 UTC, TAI-UTC 32 s, UT1-TAI -32.469 s,
@@ -35,8 +35,8 @@ def _mat(row: dict[str, float], prefix: str) -> np.ndarray:
 
 
 @pytest.fixture(scope="module")
-def rnp_rows(shared: Path) -> list[dict[str, float]]:
-    rows = _rows(shared / "reference/jeod/RUN_6B_log_Earth_RNP_ascii.csv")
+def rnp_rows(data: Path) -> list[dict[str, float]]:
+    rows = _rows(data / "jeod/RUN_6B_log_Earth_RNP_ascii.csv")
     assert len(rows) >= 80
     return rows
 
@@ -109,8 +109,8 @@ def test_pyerfa_single_double_jd_explains_readme_gap(rnp_rows) -> None:
     assert e_two < 3e-10 < 1e-9 < e_one
 
 
-def test_nutation_table_term_by_term(shared: Path) -> None:
-    path = shared / "data/rnp/nutation_iau1980_106terms.txt"
+def test_nutation_table_term_by_term(data: Path) -> None:
+    path = data / "rnp/nutation_iau1980_106terms.txt"
     if not path.is_file():
         raise FileNotFoundError(f"nutation table missing: {path}")
     ref = [ln.split() for ln in path.read_text().splitlines() if ln.strip() and ln[0] != "#"]
@@ -150,8 +150,8 @@ STATE_RUNS = [
 
 
 @pytest.mark.parametrize("run", STATE_RUNS)
-def test_logged_quaternions_match_matrices(shared: Path, run: str) -> None:
-    rows = _rows(shared / f"reference/jeod/{run}_log_state_ASCII.csv")
+def test_logged_quaternions_match_matrices(data: Path, run: str) -> None:
+    rows = _rows(data / f"jeod/{run}_log_state_ASCII.csv")
     e_t = e_q = 0.0
     for row in rows:
         q = [row["q_s"], row["q_x"], row["q_y"], row["q_z"]]
@@ -173,8 +173,8 @@ def test_logged_quaternions_match_matrices(shared: Path, run: str) -> None:
         ("RUN_10A", TYPICAL_R, TYPICAL_V, "roll_pitch_yaw", [0.0, 85.0, 1.0]),
     ],
 )
-def test_initial_attitude_from_lvlh(shared: Path, run, r, v, seq, angles_deg) -> None:
-    row = _rows(shared / f"reference/jeod/{run}_log_state_ASCII.csv")[0]
+def test_initial_attitude_from_lvlh(data: Path, run, r, v, seq, angles_deg) -> None:
+    row = _rows(data / f"jeod/{run}_log_state_ASCII.csv")[0]
     assert row["t"] == 0.0
     t_j2l = np.array(_core.lvlh_from_rv(r, v))
     t_l2b = np.array(_core.euler_to_matrix(seq, [a * DEG for a in angles_deg]))

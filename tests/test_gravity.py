@@ -17,10 +17,12 @@ import pytest
 
 from dyncomp import _core
 
+SPEC_DIR = Path(__file__).resolve().parent / "data" / "spec"
+
 mp.mp.dps = 30
 
-GEMT1 = "data/gravity/GEMT1.gfc"
-GGM05C = "data/gravity/GGM05C_8x8_truncated.gfc"
+GEMT1 = "gravity/GEMT1.gfc"
+GGM05C = "gravity/GGM05C_8x8_truncated.gfc"
 
 
 # ---------------------------------------------------------------- independent reference
@@ -174,8 +176,8 @@ def test_reference_legendre_matches_mpmath_legenp():
     ("fname", "nmax", "tol"),
     [(GGM05C, 8, 1e-13), (GEMT1, 36, 1e-13)],
 )
-def test_sph_accel_vs_mpmath_direct_sum(shared, fname, nmax, tol):
-    path = shared / fname
+def test_sph_accel_vs_mpmath_direct_sum(data, fname, nmax, tol):
+    path = data / fname
     field = _core.load_gfc(str(path))
     upot = _potential(field, nmax, nmax)
     model = _core.SphericalHarmonics(str(path), nmax, nmax)
@@ -227,8 +229,8 @@ def test_sph_accel_degree70_synthetic_vs_mpmath(tmp_path):
     assert worst <= 1e-13
 
 
-def test_gradient_vs_mpmath_hessian_and_fd(shared):
-    path = shared / GGM05C
+def test_gradient_vs_mpmath_hessian_and_fd(data):
+    path = data / GGM05C
     field = _core.load_gfc(str(path))
     upot = _potential(field, 8, 8)
     model = _core.SphericalHarmonics(str(path), 8, 8)
@@ -304,10 +306,10 @@ def test_j2_only_field_vs_analytic(tmp_path):
     assert worst <= 1e-14
 
 
-def test_gfc_headers_match_scenarios_spec(shared):
-    spec = (shared / "spec" / "SCENARIOS.md").read_text()
-    g = _core.load_gfc(str(shared / GEMT1))
-    m = _core.load_gfc(str(shared / GGM05C))
+def test_gfc_headers_match_scenarios_spec(data):
+    spec = (SPEC_DIR / "SCENARIOS.md").read_text()
+    g = _core.load_gfc(str(data / GEMT1))
+    m = _core.load_gfc(str(data / GGM05C))
     # SCENARIOS.md sec. 0 table (the strings are checked to be there, then compared as numbers)
     for text in (
         "3.98600436E+14",

@@ -1,4 +1,4 @@
-"""Gravity kernels against the accelerations JEOD logged (shared/reference/jeod).
+"""Gravity kernels against the accelerations JEOD logged (data/reference/jeod).
 
 JEOD's `derivs.trans_accel` of RUN_3B (GGM05C 8x8 only) and RUN_7A (GGM05C 4x4 + DE405 Sun
 and Moon point masses) is recomputed from the logged J2000 position, JEOD's own logged
@@ -20,9 +20,9 @@ MU_SUN = 1.32712440e20  # SCENARIOS.md sec. 4
 MU_MOON = 4.902801076e12
 
 
-def _rnp(shared):
+def _rnp(data):
     out = {}
-    with open(shared / "reference/jeod/RUN_6B_log_Earth_RNP_ascii.csv") as f:
+    with open(data / "jeod/RUN_6B_log_Earth_RNP_ascii.csv") as f:
         for row in csv.DictReader(f):
             out[float(row["t"])] = np.array(
                 [[float(row[f"Tpfix{i}{j}"]) for j in range(3)] for i in range(3)]
@@ -30,8 +30,8 @@ def _rnp(shared):
     return out
 
 
-def _rows(shared, run):
-    with open(shared / f"reference/jeod/RUN_{run}_log_state_ASCII.csv") as f:
+def _rows(data, run):
+    with open(data / f"jeod/RUN_{run}_log_state_ASCII.csv") as f:
         for row in csv.DictReader(f):
             t = float(row["t"])
             if t == 0.0:  # JEOD logs derivatives before computing them at t = 0
@@ -48,14 +48,14 @@ def _earth_j2000(model, t_j2000_to_ecef, r_j2000):
     return t_j2000_to_ecef.T @ a_ecef
 
 
-def test_run_3b_ggm05c_8x8_matches_jeod(shared):
-    rnp = _rnp(shared)
-    ggm = _core.SphericalHarmonics(str(shared / "data/gravity/GGM05C_8x8_truncated.gfc"), 8, 8)
-    gem = _core.SphericalHarmonics(str(shared / "data/gravity/GEMT1.gfc"), 8, 8)
+def test_run_3b_ggm05c_8x8_matches_jeod(data):
+    rnp = _rnp(data)
+    ggm = _core.SphericalHarmonics(str(data / "gravity/GGM05C_8x8_truncated.gfc"), 8, 8)
+    gem = _core.SphericalHarmonics(str(data / "gravity/GEMT1.gfc"), 8, 8)
     worst_ggm = 0.0
     best_gem = np.inf
     n = 0
-    for t, r, a in _rows(shared, "3B"):
+    for t, r, a in _rows(data, "3B"):
         if t not in rnp:
             continue
         tm = rnp[t]
@@ -71,17 +71,17 @@ def test_run_3b_ggm05c_8x8_matches_jeod(shared):
     assert best_gem > 1e-8
 
 
-def test_run_7a_ggm05c_4x4_sun_moon_matches_jeod(shared):
+def test_run_7a_ggm05c_4x4_sun_moon_matches_jeod(data):
     import de405  # a project dependency; a missing package fails the test
     from jplephem import Ephemeris
 
     eph = Ephemeris(de405)
-    rnp = _rnp(shared)
-    ggm = _core.SphericalHarmonics(str(shared / "data/gravity/GGM05C_8x8_truncated.gfc"), 4, 4)
+    rnp = _rnp(data)
+    ggm = _core.SphericalHarmonics(str(data / "gravity/GGM05C_8x8_truncated.gfc"), 4, 4)
     worst = worst_no3 = 0.0
     worst_direct = 0.0
     n = 0
-    for t, r, a in _rows(shared, "7A"):
+    for t, r, a in _rows(data, "7A"):
         if t not in rnp:
             continue
         n += 1

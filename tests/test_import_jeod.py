@@ -31,8 +31,8 @@ EXPECTED_FILES = {
 }
 
 
-def _jeod(shared: Path) -> Path:
-    d = shared / "reference" / "jeod"
+def _jeod(data: Path) -> Path:
+    d = data / "jeod"
     missing = [f for f in EXPECTED_FILES if not (d / f).is_file()]
     assert not missing, f"reference JEOD files missing in {d}: {missing}"
     return d
@@ -44,8 +44,8 @@ def _raw(path: Path) -> dict[str, np.ndarray]:
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
-def test_every_reference_file_imports(shared: Path):
-    d = _jeod(shared)
+def test_every_reference_file_imports(data: Path):
+    d = _jeod(data)
     files = sorted(d.glob("*.csv"))
     assert {f.name for f in files} >= set(EXPECTED_FILES)
     for f in files:
@@ -63,8 +63,8 @@ def test_every_reference_file_imports(shared: Path):
         assert log.meta["import"]["conversions"], "conversions must be recorded"
 
 
-def test_state_quaternion_matches_matrix_every_row(shared: Path):
-    d = _jeod(shared)
+def test_state_quaternion_matches_matrix_every_row(data: Path):
+    d = _jeod(data)
     worst_all = 0.0
     for name, kind in EXPECTED_FILES.items():
         if kind != "state":
@@ -91,10 +91,10 @@ def test_state_quaternion_matches_matrix_every_row(shared: Path):
     print(f"all state files: quaternion vs matrix {worst_all:.2e}")
 
 
-def test_initial_attitudes_match_scenarios(shared: Path):
+def test_initial_attitudes_match_scenarios(data: Path):
     """SCENARIOS.md 10.4: YPR [0, -11.6, 0] deg w.r.t. LVLH by default, RPY [0, 85, 1] deg
     for RUN_10A, YPR [0, 0, 0] for RUN_6C."""
-    d = _jeod(shared)
+    d = _jeod(data)
     cases = {
         "RUN_3B": ("yaw_pitch_roll", [0.0, -11.6, 0.0]),
         "RUN_5C": ("yaw_pitch_roll", [0.0, -11.6, 0.0]),
@@ -112,8 +112,8 @@ def test_initial_attitudes_match_scenarios(shared: Path):
         assert err < 1e-12
 
 
-def test_rnp_conversions(shared: Path):
-    d = _jeod(shared)
+def test_rnp_conversions(data: Path):
+    d = _jeod(data)
     f = d / "RUN_6B_log_Earth_RNP_ascii.csv"
     log = import_jeod_csv(f, "RUN_6B")
     raw = _raw(f)
@@ -147,8 +147,8 @@ def test_rnp_conversions(shared: Path):
     assert np.array_equal(log.columns["T_j2000_to_ecef_01"], raw["Tpfix01"])
 
 
-def test_aero_and_merge(shared: Path):
-    d = _jeod(shared)
+def test_aero_and_merge(data: Path):
+    d = _jeod(data)
     st = import_jeod_csv(d / "RUN_6B_log_state_ASCII.csv", "RUN_6B")
     rnp = import_jeod_csv(d / "RUN_6B_log_Earth_RNP_ascii.csv", "RUN_6B", kind="earth_rnp")
     aero = import_jeod_csv(d / "RUN_6B_log_aero.csv", "RUN_6B")
@@ -167,8 +167,8 @@ def test_aero_and_merge(shared: Path):
         import_jeod_csv(d / "RUN_6B_log_state_ASCII.csv", "RUN_6B", kind="aero")
 
 
-def test_import_cli(shared: Path, tmp_path: Path, capsys):
-    d = _jeod(shared)
+def test_import_cli(data: Path, tmp_path: Path, capsys):
+    d = _jeod(data)
     out = tmp_path / "jeod_6b.parquet"
     files = [str(d / "RUN_6B_log_state_ASCII.csv"), str(d / "RUN_6B_log_Earth_RNP_ascii.csv")]
     assert main_import(["jeod-csv", *files, "--scenario", "RUN_6B", "--out", str(out)]) == 0
@@ -187,9 +187,9 @@ def test_import_cli(shared: Path, tmp_path: Path, capsys):
     assert main_import(["jeod-csv", str(bad)]) == 2  # usage: --scenario and --out missing
 
 
-def test_t0_derivative_zeros_are_flagged(shared: Path, tmp_path: Path):
+def test_t0_derivative_zeros_are_flagged(data: Path, tmp_path: Path):
     """COLUMNS.md: JEOD may log derivatives at t = 0 before computing them (zeros)."""
-    d = _jeod(shared)
+    d = _jeod(data)
     src = d / "RUN_7A_log_state_ASCII.csv"
     clean = import_jeod_csv(src, "RUN_7A")
     assert clean.meta["import"]["unset_at_t0"]["columns"] == []

@@ -54,8 +54,8 @@ def test_truncated_log_is_incomplete(run2: FederateLog, tmp_path: Path, capsys):
     assert r.status == NOT_COMPARABLE and "miss 11940-12060 s" in r.reason
 
 
-def test_sampled_peer_is_noted_and_must_be_matched(shared: Path, tmp_path: Path):
-    src = shared / "reference" / "jeod" / "RUN_9A_log_state_ASCII.csv"
+def test_sampled_peer_is_noted_and_must_be_matched(data: Path, tmp_path: Path):
+    src = data / "jeod" / "RUN_9A_log_state_ASCII.csv"
     assert src.is_file(), f"reference JEOD file missing: {src}"
     j = import_jeod_csv(src, "RUN_9A")
     n = len(j)

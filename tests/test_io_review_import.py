@@ -14,14 +14,14 @@ from dyncomp.importers import import_jeod_csv, jeod, merge_logs
 from dyncomp.importers.cli import main_import
 
 
-def _file(shared: Path, name: str) -> Path:
-    p = shared / "reference" / "jeod" / name
+def _file(data: Path, name: str) -> Path:
+    p = data / "jeod" / name
     assert p.is_file(), f"reference JEOD file missing: {p}"
     return p
 
 
-def test_unknown_scenario_is_refused(shared: Path, tmp_path: Path, capsys):
-    src = _file(shared, "RUN_8A_log_state_ASCII.csv")
+def test_unknown_scenario_is_refused(data: Path, tmp_path: Path, capsys):
+    src = _file(data, "RUN_8A_log_state_ASCII.csv")
     with pytest.raises(DyncompInputError) as ei:
         import_jeod_csv(src, "RUN_NOPE")
     msg = str(ei.value)
@@ -35,8 +35,8 @@ def test_unknown_scenario_is_refused(shared: Path, tmp_path: Path, capsys):
     assert not out.exists()
 
 
-def test_line_numbers_count_blank_lines(shared: Path, tmp_path: Path):
-    lines = _file(shared, "RUN_8A_log_state_ASCII.csv").read_text().splitlines()
+def test_line_numbers_count_blank_lines(data: Path, tmp_path: Path):
+    lines = _file(data, "RUN_8A_log_state_ASCII.csv").read_text().splitlines()
     head = lines[0].split(",")
     row = lines[3].split(",")
     row[head.index("q_s")] = "bad"
@@ -55,8 +55,8 @@ def test_line_numbers_count_blank_lines(shared: Path, tmp_path: Path):
     assert len(import_jeod_csv(p, "RUN_8A")) == len(lines) - 1
 
 
-def test_duplicate_header_column_is_refused(shared: Path, tmp_path: Path):
-    lines = _file(shared, "RUN_8A_log_state_ASCII.csv").read_text().splitlines()
+def test_duplicate_header_column_is_refused(data: Path, tmp_path: Path):
+    lines = _file(data, "RUN_8A_log_state_ASCII.csv").read_text().splitlines()
     head = lines[0].split(",")
     j = head.index("r_y")
     head[j] = "r_x"  # r_x twice: the set of names is still that of a state log minus r_y
@@ -70,8 +70,8 @@ def test_duplicate_header_column_is_refused(shared: Path, tmp_path: Path):
     assert "column 'r_x' appears twice" in str(ei.value) and "dup.csv" in str(ei.value)
 
 
-def test_sampled_files_are_marked_and_truncated_ones_not(shared: Path, tmp_path: Path):
-    src = _file(shared, "RUN_9A_log_state_ASCII.csv")
+def test_sampled_files_are_marked_and_truncated_ones_not(data: Path, tmp_path: Path):
+    src = _file(data, "RUN_9A_log_state_ASCII.csv")
     log = import_jeod_csv(src, "RUN_9A")
     samp = log.meta["import"]["sampling"]
     print(f"sampling: {samp}")
@@ -84,8 +84,8 @@ def test_sampled_files_are_marked_and_truncated_ones_not(shared: Path, tmp_path:
     cut.write_text("\n".join(lines[:4]) + "\n")
     assert "sampling" not in import_jeod_csv(cut, "RUN_9A").meta["import"]
     # a merge of sampled files is sampled, with its own row count
-    rnp = import_jeod_csv(_file(shared, "RUN_6B_log_Earth_RNP_ascii.csv"), "RUN_6B")
-    st = import_jeod_csv(_file(shared, "RUN_6B_log_state_ASCII.csv"), "RUN_6B")
+    rnp = import_jeod_csv(_file(data, "RUN_6B_log_Earth_RNP_ascii.csv"), "RUN_6B")
+    st = import_jeod_csv(_file(data, "RUN_6B_log_state_ASCII.csv"), "RUN_6B")
     m = merge_logs(st, rnp)
     print(f"merged sampling: {m.meta['import']['sampling']}")
     assert m.meta["import"]["sampling"]["rows"] == len(m)

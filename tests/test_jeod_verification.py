@@ -45,17 +45,17 @@ PARITY_POS_M = 1e-4
 PARITY_ATT_DEG = 1e-8
 
 
-def jeod_dir(shared: Path) -> Path:
-    d = shared / "reference" / "jeod"
+def jeod_dir(data: Path) -> Path:
+    d = data / "jeod"
     if not d.is_dir():
         pytest.fail(f"JEOD reference rows missing: {d} not found (see conftest.shared_dir)")
     return d
 
 
-def jeod_log(shared: Path, scenario: str):
+def jeod_log(data: Path, scenario: str):
     """JEOD's state rows + the Earth RNP rows (time only: they serve every run of the epoch)
     (+ the aero rows for RUN_6B)."""
-    d = jeod_dir(shared)
+    d = jeod_dir(data)
     log = import_jeod_csv(d / f"{JEOD_STEM[scenario]}_log_state_ASCII.csv", scenario)
     log = merge_logs(log, import_jeod_csv(d / "RUN_6B_log_Earth_RNP_ascii.csv", scenario))
     if scenario == "RUN_6B":
@@ -69,8 +69,8 @@ def runs() -> dict:
 
 
 @pytest.fixture(scope="module")
-def jeod(shared) -> dict:
-    return {sc: jeod_log(shared, sc) for sc in JEOD_STEM}
+def jeod(data) -> dict:
+    return {sc: jeod_log(data, sc) for sc in JEOD_STEM}
 
 
 def _check(res, mode: str, scenario: str) -> None:

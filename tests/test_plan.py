@@ -11,14 +11,16 @@ import pytest
 from dyncomp.catalogue import differences, list_scenarios, load_scenario, write_text_atomic
 from dyncomp.plan import render_plan
 
+SPEC_DIR = Path(__file__).resolve().parent / "data" / "spec"
+
 
 @pytest.fixture(scope="module")
 def plan() -> str:
     return render_plan()
 
 
-def _criteria_md(shared: Path) -> list[dict]:
-    text = (shared / "spec" / "CRITERIA.md").read_text()
+def _criteria_md(data: Path) -> list[dict]:
+    text = (SPEC_DIR / "CRITERIA.md").read_text()
     rows = []
     tc = scen = None
     for line in text.splitlines():
@@ -82,10 +84,10 @@ def test_every_scenario_has_a_section(plan):
     )
 
 
-def test_every_criterion_of_criteria_md(plan, shared):
+def test_every_criterion_of_criteria_md(plan, data):
     sec6 = plan[plan.index("## 6. Success criteria") : plan.index("## 7.")]
     lines = [ln for ln in sec6.splitlines() if ln.startswith("| ")]
-    for c in _criteria_md(shared):
+    for c in _criteria_md(data):
         tol = _first_number(c["tolerance"])
         unit = _unit(c["tolerance"])
         words = " ".join(_norm(c["quantity"]).split("(")[0].split()[:2])

@@ -17,8 +17,8 @@ from dyncomp.logio import write_log
 from dyncomp.report import format_table, write_html, write_json, write_junit
 
 
-def _results(shared: Path):
-    d = shared / "reference" / "jeod"
+def _results(data: Path):
+    d = data / "jeod"
     a = import_jeod_csv(d / "RUN_9A_log_state_ASCII.csv", "RUN_9A")
     c = import_jeod_csv(d / "RUN_9C_log_state_ASCII.csv", "RUN_9C")
     b3 = import_jeod_csv(d / "RUN_3B_log_state_ASCII.csv", "RUN_3B")
@@ -27,8 +27,8 @@ def _results(shared: Path):
     return [compare_logs(a, c, "TC9"), compare_logs(b3, moved), compare_logs(a, a)]
 
 
-def test_table_json_junit_html(shared: Path, tmp_path: Path):
-    res = _results(shared)
+def test_table_json_junit_html(data: Path, tmp_path: Path):
+    res = _results(data)
     table = format_table(res)
     print(table)
     assert "PASS" in table and "FAIL" in table and "N-C" in table
@@ -72,8 +72,8 @@ def test_table_json_junit_html(shared: Path, tmp_path: Path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["junit.xml", "r.html", "r.json"]
 
 
-def test_cli_writes_all_reports(shared: Path, tmp_path: Path, capsys):
-    d = shared / "reference" / "jeod"
+def test_cli_writes_all_reports(data: Path, tmp_path: Path, capsys):
+    d = data / "jeod"
     a = import_jeod_csv(d / "RUN_8A_log_state_ASCII.csv", "RUN_8A")
     pa_ = tmp_path / "a.parquet"
     write_log(a, pa_)

@@ -234,8 +234,8 @@ def test_torque_free_iss_spin_about_a_principal_axis_is_steady():
     assert werr <= 1e-12
 
 
-def jeod_rows(shared, run_id: str) -> dict[str, np.ndarray]:
-    path = shared / "reference" / "jeod" / f"{run_id}_log_state_ASCII.csv"
+def jeod_rows(data, run_id: str) -> dict[str, np.ndarray]:
+    path = data / "jeod" / f"{run_id}_log_state_ASCII.csv"
     with open(path, newline="") as fh:
         rows = list(csv.DictReader(fh))
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
@@ -305,9 +305,9 @@ JEOD_CASES = [
 
 @pytest.mark.parametrize("method", ["rk4_parity", "dop853"])
 @pytest.mark.parametrize("run_id,att_tol_deg", JEOD_CASES)
-def test_jeod_rows(shared, run_id, att_tol_deg, method):
+def test_jeod_rows(data, run_id, att_tol_deg, method):
     """Positions within 1e-3 m and attitude within att_tol_deg of JEOD's logged rows."""
-    ref = jeod_rows(shared, run_id)
+    ref = jeod_rows(data, run_id)
     cfg = jeod_case(run_id)
     cfg["integrator"]["method"] = method
     out = run(cfg)
@@ -379,9 +379,9 @@ def read_csv(path) -> dict[str, np.ndarray]:
 
 
 @pytest.mark.parametrize("method", ["rk4_parity", "dop853"])
-def test_earth_orientation_columns_vs_jeod_run6b(shared, method):
+def test_earth_orientation_columns_vs_jeod_run6b(data, method):
     """P, N, R, T_j2000_to_ecef, dpsi, deps, EqEq, GAST against JEOD's RUN_6B RNP log."""
-    ref = read_csv(shared / "reference" / "jeod" / "RUN_6B_log_Earth_RNP_ascii.csv")
+    ref = read_csv(data / "jeod" / "RUN_6B_log_Earth_RNP_ascii.csv")
     cfg = typical(method=method)
     cfg["rotation"] = False
     out = run(cfg)
@@ -437,14 +437,14 @@ def geodetic_consistency(out) -> float:
     return np.linalg.norm(x - col3(out, "r_ecef", "_m"), axis=1).max()
 
 
-def field_case(shared, run_id: str, method: str) -> dict:
+def field_case(data, run_id: str, method: str) -> dict:
     cfg = typical(method=method)
     cfg["id"] = run_id
     cfg["gravity"]["gradient"] = False
     deg = 8 if run_id == "RUN_3B" else 4
     cfg["gravity"]["field"] = {
         "name": "GGM05C",
-        "path": str(shared / "data" / "gravity" / "GGM05C_8x8_truncated.gfc"),
+        "path": str(data / "gravity" / "GGM05C_8x8_truncated.gfc"),
         "degree": deg,
         "order": deg,
     }
@@ -462,10 +462,10 @@ def field_case(shared, run_id: str, method: str) -> dict:
 
 @pytest.mark.parametrize("method", ["rk4_parity", "dop853"])
 @pytest.mark.parametrize("run_id", ["RUN_3B", "RUN_7A"])
-def test_field_and_third_body_vs_jeod(shared, run_id, method):
+def test_field_and_third_body_vs_jeod(data, run_id, method):
     """GGM05C 8x8 (RUN_3B) and 4x4 + DE405 Sun/Moon (RUN_7A) against JEOD's rows: 1e-3 m."""
-    ref = jeod_rows(shared, run_id)
-    out = run(field_case(shared, run_id, method))
+    ref = jeod_rows(data, run_id)
+    out = run(field_case(data, run_id, method))
     t_sim = np.array(out["columns"]["t_s"])
     idx = row_index(t_sim, ref["t"])
     r = col3(out, "r_j2000", "_m")[idx]
@@ -510,10 +510,10 @@ def drag_case(run_id: str, method: str) -> dict:
 
 
 @pytest.mark.parametrize("method", ["rk4_parity", "dop853"])
-def test_met_drag_vs_jeod_run6b(shared, method):
+def test_met_drag_vs_jeod_run6b(data, method):
     """MET density at the vehicle and the drag-perturbed trajectory against JEOD's RUN_6B."""
-    aero = read_csv(shared / "reference" / "jeod" / "RUN_6B_log_aero.csv")
-    state = jeod_rows(shared, "RUN_6B")
+    aero = read_csv(data / "jeod" / "RUN_6B_log_aero.csv")
+    state = jeod_rows(data, "RUN_6B")
     out = run(drag_case("RUN_6B", method))
     c = out["columns"]
     t_sim = np.array(c["t_s"])
@@ -537,7 +537,7 @@ def test_met_drag_vs_jeod_run6b(shared, method):
     assert rho_rel <= 1e-6
     # rk4_parity holds MET density and wind for the step as JEOD does. dop853 evaluates MET at every
     # evaluation (continuous-time drag), which departs from JEOD's step-held density by ~6e-3 m
-    # over 8 h: bound by the paper's test-6 criterion, 0.1 m (shared/spec/CRITERIA.md).
+    # over 8 h: bound by the paper's test-6 criterion, 0.1 m (tests/data/spec/CRITERIA.md).
     # The aero force differs by ~5e-5 because JEOD logs the force of the last RK4 stage of the
     # step ending at t (density of t - dt), dyncomp the force of the step starting at t.
     # rk4_parity also holds the wind of the step start (JEOD): measured 1e-9 m.

@@ -11,7 +11,7 @@ use dyncomp_atmos::{
     met_atmosphere_cached, met_atmosphere_with, GeomagneticIndex, MetCache, MetFlavor, MetInputs,
     MetOptions, MetOutput,
 };
-use dyncomp_math::read_shared;
+use dyncomp_math::read_data;
 
 const TJT_VERIF: f64 = 11544.0 + (1.0 * 3600.0 + 31.0 * 60.0 + 48.0) / 86400.0;
 
@@ -82,7 +82,7 @@ fn fast_path_reproduces_reference_on_jeod_rows() {
     let mut cache = MetCache::new();
     let mut worst_vs_jeod = 0.0f64;
     for name in ["met_t01_gram", "met_t01_jac", "met_t02_gram", "met_t02_jac"] {
-        let text = read_shared(&format!("reference/met/{name}.csv"));
+        let text = read_data(&format!("met/{name}.csv"));
         let mut rows = 0;
         for l in text.lines().skip(1).filter(|l| !l.trim().is_empty()) {
             let v: Vec<f64> = l.split(',').map(|s| s.trim().parse().unwrap()).collect();

@@ -1,17 +1,17 @@
 //! MET V2.0 against independent references: JEOD's MET verification tables
-//! (../shared/reference/met, every row) and the TM's sample calculation
-//! (../shared/data/met, NASA/TM-2002-211786 sec. 4.3).
+//! (python/dyncomp/data/met, every row) and the TM's sample calculation
+//! (python/dyncomp/data/met, NASA/TM-2002-211786 sec. 4.3).
 
 use dyncomp_atmos::{
     met_atmosphere, met_atmosphere_with, AtmosError, MetFlavor, MetInputs, MetOptions,
 };
-use dyncomp_math::read_shared;
+use dyncomp_math::read_data;
 
 /// TJT of the JEOD verification runs' UTC 2000-01-01 01:31:48.0 (TJT = MJD - 40000).
 const TJT_VERIF: f64 = 11544.0 + (1.0 * 3600.0 + 31.0 * 60.0 + 48.0) / 86400.0;
 
 fn jeod_rows(name: &str) -> Vec<[f64; 6]> {
-    let text = read_shared(&format!("reference/met/{name}.csv"));
+    let text = read_data(&format!("met/{name}.csv"));
     let mut lines = text.lines();
     let header = lines.next().expect("empty table");
     assert_eq!(
@@ -87,7 +87,7 @@ fn jeod_verification_tables_every_row() {
 
 /// Value and number of printed significant digits / decimals of a TM sample output.
 fn sample_values() -> std::collections::HashMap<String, String> {
-    let text = read_shared("data/met/MET_V2_TM_sample_calculation.txt");
+    let text = read_data("met/MET_V2_TM_sample_calculation.txt");
     text.lines()
         .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
         .filter_map(|l| {

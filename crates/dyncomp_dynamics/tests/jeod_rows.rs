@@ -1,4 +1,4 @@
-//! Rotational dynamics against the rows JEOD logged (shared/reference/jeod, SCENARIOS.md).
+//! Rotational dynamics against the rows JEOD logged (python/dyncomp/data/jeod, SCENARIOS.md).
 //!
 //! RUN_9A (ISS, zero initial inertial rate, 10 N m about body X on [1000 s, 2000 s), no
 //! gravity-gradient torque): rotation is decoupled from translation, so [q, w] alone is
@@ -14,7 +14,7 @@ use dyncomp_dynamics::{
     quat_multiply, quat_normalize, quat_sign_continuity, quat_to_transform, rk4_step, Dop853,
     Dop853Settings, OdeSystem, Quat,
 };
-use dyncomp_math::{inverse, mat_mul, norm, read_shared, transpose, Mat3, Vec3};
+use dyncomp_math::{inverse, mat_mul, norm, read_data, transpose, Mat3, Vec3};
 
 const MU: f64 = 3.986004415e14;
 const H: f64 = 0.03125;
@@ -34,8 +34,8 @@ struct Row {
 }
 
 fn load(run: &str) -> Vec<Row> {
-    let path = format!("reference/jeod/{run}_log_state_ASCII.csv");
-    let text = read_shared(&path);
+    let path = format!("jeod/{run}_log_state_ASCII.csv");
+    let text = read_data(&path);
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().expect("empty file").split(',').collect();
     let col = |name: &str| {

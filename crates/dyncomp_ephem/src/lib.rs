@@ -10,7 +10,7 @@
 //! DE405/LE405"). Axes are the ICRF (the DE405 frame, aligned to J2000 within its accuracy).
 //!
 //! Time argument: JEOD evaluates DE405 with TT as its time argument (no TDB correction;
-//! `../shared/spec/SCENARIOS.md` sec. 1), so the dates here are named `jd_tt`.
+//! SCENARIOS.md sec. 1), so the dates here are named `jd_tt`.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

@@ -19,7 +19,7 @@
 //! Independent checks (crates/dyncomp_frames/tests/nutation_table.rs, tests/test_frames_erfa.py):
 //! every period against the one implied by the multipliers and the rates of the
 //! fundamental arguments; the 106 terms as a set (matched by their multipliers) against
-//! JEOD's table in `shared/data/rnp`, which lists them in another order; the series sum
+//! JEOD's table in `python/dyncomp/data/rnp`, which lists them in another order; the series sum
 //! against pyerfa `nut80` (ERFA's own copy of the table).
 
 /// One term: multipliers of (l, l', F, D, Omega), the period [days] and the amplitudes in

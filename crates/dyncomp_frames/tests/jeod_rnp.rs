@@ -1,11 +1,11 @@
-//! Earth orientation vs the rows JEOD logged in RUN_6B (shared/reference/jeod).
+//! Earth orientation vs the rows JEOD logged in RUN_6B (python/dyncomp/data/jeod).
 //! P, N, R are logged transposed; Tpfix conventional; eq_equi in seconds of time.
 
 use dyncomp_frames::{earth_orientation, ParityEarthOrientation};
-use dyncomp_math::{read_shared, Mat3};
+use dyncomp_math::{read_data, Mat3};
 use dyncomp_time::TimeModel;
 
-const RNP_CSV: &str = "reference/jeod/RUN_6B_log_Earth_RNP_ascii.csv";
+const RNP_CSV: &str = "jeod/RUN_6B_log_Earth_RNP_ascii.csv";
 
 struct Row {
     t: f64,
@@ -20,7 +20,7 @@ struct Row {
 }
 
 fn rows() -> Vec<Row> {
-    let text = read_shared(RNP_CSV);
+    let text = read_data(RNP_CSV);
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();

@@ -1,12 +1,12 @@
 //! The IAU 1980 nutation table (src/nutation_table.rs) against checks independent of its
 //! transcription: the tabulated periods against the rates of the fundamental arguments, and
-//! the 106 terms, as a set, against JEOD's copy of the series (shared/data/rnp), which lists
+//! the 106 terms, as a set, against JEOD's copy of the series (python/dyncomp/data/rnp), which lists
 //! them in a different order and with some multipliers negated.
 
 use std::collections::HashMap;
 
 use dyncomp_frames::NUTATION_IAU1980;
-use dyncomp_math::read_shared;
+use dyncomp_math::read_data;
 
 /// Rates of l, l', F, D, Omega [arcsec per Julian century], the T terms of the IAU 1980
 /// fundamental arguments (ESAA 1992 eq. 3.222-1, revolutions included).
@@ -45,14 +45,14 @@ fn periods_follow_from_the_multipliers() {
 
 #[test]
 fn terms_match_jeods_table_as_a_set() {
-    let text = read_shared("data/rnp/nutation_iau1980_106terms.txt");
+    let text = read_data("rnp/nutation_iau1980_106terms.txt");
     let mut jeod: HashMap<[i8; 5], [f64; 4]> = HashMap::new();
     for line in text
         .lines()
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
     {
         let f: Vec<&str> = line.split_whitespace().collect();
-        assert_eq!(f.len(), 10, "unexpected row in the shared table: {line}");
+        assert_eq!(f.len(), 10, "unexpected row in JEOD's table: {line}");
         let mult: [i8; 5] = std::array::from_fn(|k| f[1 + k].parse().unwrap());
         let amp: [f64; 4] = std::array::from_fn(|k| f[6 + k].parse().unwrap());
         assert!(jeod.insert(mult, amp).is_none(), "duplicate term {mult:?}");
@@ -60,7 +60,7 @@ fn terms_match_jeods_table_as_a_set() {
     assert_eq!(
         jeod.len(),
         106,
-        "the shared table must hold 106 distinct terms"
+        "JEOD's table must hold 106 distinct terms"
     );
     let mut matched = 0;
     let mut negated = 0;

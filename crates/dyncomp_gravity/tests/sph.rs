@@ -1,19 +1,19 @@
 //! Spherical-harmonic gravity against closed-form references (J2, C22/S22, point mass),
-//! finite differences for the gradient, and the shared .gfc files.
+//! finite differences for the gradient, and the repository's .gfc files.
 
 use dyncomp_gravity::{accel_point_mass, gradient_point_mass, GravityField, SphericalHarmonics};
 
-use dyncomp_math::shared_path;
+use dyncomp_math::data_path;
 
-const GEMT1: &str = "data/gravity/GEMT1.gfc";
-const GGM05C: &str = "data/gravity/GGM05C_8x8_truncated.gfc";
+const GEMT1: &str = "gravity/GEMT1.gfc";
+const GGM05C: &str = "gravity/GGM05C_8x8_truncated.gfc";
 
-/// A shared .gfc field; a missing file fails with the path tried.
-fn shared_field(rel: &str) -> GravityField {
-    let path = shared_path(rel);
+/// A .gfc field of the repository; a missing file fails with the path tried.
+fn repo_field(rel: &str) -> GravityField {
+    let path = data_path(rel);
     GravityField::from_gfc_file(&path).unwrap_or_else(|e| {
         panic!(
-            "reference field {}: {e} (set DYNCOMP_SHARED or place shared/ beside the repo)",
+            "reference field {}: {e} (the repository's python/dyncomp/data folder holds it)",
             path.display()
         )
     })
@@ -150,7 +150,7 @@ fn sectoral_c22_s22_matches_closed_form() {
 
 #[test]
 fn gradient_matches_finite_differences_and_is_symmetric_tracefree() {
-    let f = shared_field(GEMT1);
+    let f = repo_field(GEMT1);
     let sh = SphericalHarmonics::new(&f, 36, 36).unwrap();
     let mut worst_fd: f64 = 0.0;
     let mut worst_sym: f64 = 0.0;
@@ -189,15 +189,15 @@ fn gradient_matches_finite_differences_and_is_symmetric_tracefree() {
 }
 
 #[test]
-fn shared_gfc_files_load_with_spec_header_values() {
-    let g = shared_field(GEMT1);
+fn repo_gfc_files_load_with_spec_header_values() {
+    let g = repo_field(GEMT1);
     assert_eq!(g.mu_m3ps2, 3.98600436e14);
     assert_eq!(g.r_ref_m, 6378137.0);
     assert_eq!(g.max_degree, 36);
     assert_eq!(g.c(2, 0), -4.84164990600e-04);
     assert_eq!(g.c(36, 36), 1.48368460000e-10);
     assert_eq!(g.s(36, 36), 4.19666900000e-10);
-    let m = shared_field(GGM05C);
+    let m = repo_field(GGM05C);
     assert_eq!(m.mu_m3ps2, 3.986004415e14);
     assert_eq!(m.r_ref_m, 6378136.3);
     assert_eq!(m.max_degree, 8);
@@ -227,7 +227,7 @@ fn missing_file_error_names_the_path() {
 
 #[test]
 fn timing_print_8x8() {
-    let f = shared_field(GGM05C);
+    let f = repo_field(GGM05C);
     let sh = SphericalHarmonics::new(&f, 8, 8).unwrap();
     let n = 20_000;
     let mut acc = [0.0; 3];
@@ -253,7 +253,7 @@ fn timing_print_8x8() {
 
 #[test]
 fn degree_zero_truncation_is_the_point_mass() {
-    let f = shared_field(GGM05C);
+    let f = repo_field(GGM05C);
     let sh = SphericalHarmonics::new(&f, 0, 0).unwrap();
     let mut worst: f64 = 0.0;
     for r in points() {

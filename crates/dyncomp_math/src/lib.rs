@@ -6,8 +6,8 @@
 //! RNP matrices: `rot3(a) * v` gives the components of `v` in a frame rotated by `a`
 //! about Z.
 
-pub mod shared_data;
-pub use shared_data::{read_shared, shared_path};
+pub mod repo_data;
+pub use repo_data::{data_dir, data_path, read_data};
 
 /// A 3-vector.
 pub type Vec3 = [f64; 3];

@@ -3,8 +3,8 @@
 //! rigid-body and gravity kernels come from dyncomp_frames, dyncomp_dynamics and
 //! dyncomp_gravity (tested there against JEOD's rows and analytic references).
 //!
-//! Pure functions in SI units. Conventions are those of `shared/spec/SCENARIOS.md`
-//! (sec. 10.2, 10.4) and `shared/spec/LOG_SCHEMA.md`.
+//! Pure functions in SI units. Conventions are those of SCENARIOS.md
+//! (sec. 10.2, 10.4) and the log schema (docs/log_schema.md).
 
 use dyncomp_frames::lvlh_angular_velocity;
 use dyncomp_math::{add, cross, dot, mat_vec, norm, scale, sub, Mat3, Vec3};

@@ -1,7 +1,7 @@
 //! The t = 0 J2000->body matrices against JEOD's logged rows (RUN_3B, RUN_10A), and a
 //! short RUN_9A-like check of the torque schedule against JEOD's rows.
 
-use dyncomp_math::shared_path;
+use dyncomp_math::data_path;
 use dyncomp_sim::{run, ScenarioConfig};
 use serde_json::json;
 
@@ -42,7 +42,7 @@ fn typical(duration_s: f64) -> serde_json::Value {
 
 /// All data rows of a JEOD state file as (header, rows).
 fn rows(file: &str) -> (Vec<String>, Vec<Vec<f64>>) {
-    let path = shared_path(&format!("reference/jeod/{file}"))
+    let path = data_path(&format!("jeod/{file}"))
         .display()
         .to_string();
     let text = std::fs::read_to_string(&path)
@@ -148,7 +148,7 @@ fn run_9a_rows_rk4_parity() {
 /// plain run carries no profile.
 #[test]
 fn profiled_run_reproduces_plain_run() {
-    let field = shared_path("data/gravity/GGM05C_8x8_truncated.gfc")
+    let field = data_path("gravity/GGM05C_8x8_truncated.gfc")
         .display()
         .to_string();
     assert!(
