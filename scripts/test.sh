@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
 # The project's one test command: Rust unit tests of the physics crates, then the Python suite
 # (which checks the engine against pyerfa, jplephem, mpmath, analytic solutions and JEOD's rows).
-# Reference data is read from ../shared (or $DYNCOMP_SHARED); missing data fails, it never skips.
+# Reference data lives in the repository (python/dyncomp/data, tests/data/spec; see the data
+# registry python/dyncomp/data/registry.toml); missing data fails, it never skips.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export DYNCOMP_SHARED="${DYNCOMP_SHARED:-$(cd .. && pwd)/shared}"
-export DYNCOMP_DATA="${DYNCOMP_DATA:-$DYNCOMP_SHARED/data/gravity}"
 
 echo "== cargo test (physics crates)"
 cargo_log=$(mktemp)

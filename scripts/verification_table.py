@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """Run the verification comparisons of docs/verification.md and print its Markdown tables.
 
-    DYNCOMP_DATA=../shared/data/gravity python scripts/verification_table.py [--shared DIR]
+    python scripts/verification_table.py [--jeod-dir DIR]
         [--skip-catalogue]
 
 Tables printed:
 
-1. JEOD's logged rows (../shared/reference/jeod) against the reference federate in both modes
+1. JEOD's logged rows (the package's data/jeod) against the reference federate in both modes
    (``reference-parity``: JEOD's RK4 and update schedule; ``reference``: DOP853, exact Earth
    orientation): scenario, quantity, mode, max difference, criterion, margin.
 2. Gravity-field evidence: RUN_3B against JEOD with GGM05C and with GEM-T1 (and GEM-T1's
@@ -24,7 +24,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import sys
 import tempfile
 import time
@@ -49,10 +48,12 @@ MODES = ("reference-parity", "reference")
 MODE_SHORT = {"reference-parity": "parity", "reference": "fast"}
 
 
-def shared_dir(arg: str | None) -> Path:
-    p = Path(arg or os.environ.get("DYNCOMP_SHARED", REPO.parent / "shared")).resolve()
-    if not (p / "reference" / "jeod").is_dir():
-        sys.exit(f"reference data not found under {p}: pass --shared or set DYNCOMP_SHARED")
+def jeod_dir(arg: str | None) -> Path:
+    from dyncomp.data import data_dir
+
+    p = Path(arg).resolve() if arg else data_dir() / "jeod"
+    if not p.is_dir():
+        sys.exit(f"JEOD rows not found under {p}")
     return p
 
 
@@ -60,7 +61,7 @@ def jeod_log(shared: Path, scenario: str):
     """JEOD's state rows merged with the Earth RNP rows (and, for RUN_6B, the aero rows)."""
     from dyncomp.importers.jeod import import_jeod_csv, merge_logs
 
-    folder = shared / "reference" / "jeod"
+    folder = shared
     stem = JEOD_RUNS[scenario][0]
     log = import_jeod_csv(folder / f"{stem}_log_state_ASCII.csv", scenario)
     log = merge_logs(log, import_jeod_csv(folder / "RUN_6B_log_Earth_RNP_ascii.csv", scenario))
@@ -314,11 +315,10 @@ def catalogue_ids() -> list[str]:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--shared", help="the shared reference-data folder (default ../shared)")
+    ap.add_argument("--jeod-dir", help="folder of JEOD's rows (default: the package's data/jeod)")
     ap.add_argument("--skip-catalogue", action="store_true", help="omit table 4")
     args = ap.parse_args(argv)
-    shared = shared_dir(args.shared)
-    os.environ.setdefault("DYNCOMP_DATA", str(shared / "data" / "gravity"))
+    shared = jeod_dir(args.jeod_dir)
     from dyncomp.federates import run_federate
 
     logs = {(sc, m): run_federate(sc, m) for sc in JEOD_RUNS for m in MODES}

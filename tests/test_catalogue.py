@@ -433,6 +433,10 @@ def test_gravity_field_override_is_a_recorded_deviation():
 
 
 def test_missing_gravity_field_says_what_and_where(tmp_path, monkeypatch):
+    from dyncomp.catalogue import datapath
+
+    # an installation without its shipped fields (and none on DYNCOMP_DATA)
+    monkeypatch.setattr(datapath, "BUILTIN_FIELDS_DIR", tmp_path / "no-builtin")
     monkeypatch.setenv("DYNCOMP_DATA", str(tmp_path))
     with pytest.raises(DyncompInputError) as exc:
         load_scenario("RUN_3A").to_engine_config("reference")
@@ -490,6 +494,7 @@ def test_registered_data_dir_hook(tmp_path, monkeypatch, data):
     from dyncomp.catalogue import datapath
 
     monkeypatch.setenv("DYNCOMP_DATA", str(tmp_path / "empty"))
+    monkeypatch.setattr(datapath, "BUILTIN_FIELDS_DIR", tmp_path / "no-builtin")
     monkeypatch.setattr(datapath, "_registered_dirs", [])
     with pytest.raises(DyncompInputError):
         load_scenario("RUN_3B").to_engine_config("reference")

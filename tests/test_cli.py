@@ -91,8 +91,14 @@ def test_suite_names_the_missing_data_file_and_runs_the_rest(tmp_path, monkeypat
     put it, the other scenarios still run and pass, and the suite says it is incomplete."""
     empty = tmp_path / "no-fields"
     empty.mkdir()
+    from dyncomp.catalogue import datapath
+
+    # an installation without its shipped fields (and none on DYNCOMP_DATA)
+    monkeypatch.setattr(datapath, "BUILTIN_FIELDS_DIR", empty)
     monkeypatch.setenv("DYNCOMP_DATA", str(empty))
-    code = main(["suite", "--out", str(tmp_path / "out"), "--scenarios", "RUN_2", "RUN_3A"])
+    code = main(
+        ["suite", "--no-jeod", "--out", str(tmp_path / "out"), "--scenarios", "RUN_2", "RUN_3A"]
+    )
     out = capsys.readouterr().out
     print(out[-800:])
     assert code == 1

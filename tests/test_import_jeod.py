@@ -1,4 +1,4 @@
-"""JEOD importer on every file of ../shared/reference/jeod, checking the conversions against
+"""JEOD importer on every file of python/dyncomp/data/jeod, checking the conversions against
 the independent facts of COLUMNS.md / SCENARIOS.md (orthonormal matrices, R N P = Tpfix,
 quaternion = matrix, equation of the equinoxes = Δψ cos ε, initial LVLH attitudes)."""
 

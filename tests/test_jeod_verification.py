@@ -1,4 +1,4 @@
-"""The reference federate, both modes, against the rows JEOD logged (../shared/reference/jeod).
+"""The reference federate, both modes, against the rows JEOD logged (python/dyncomp/data/jeod).
 
 Closes the JEOD parts of the issues "translational environment" (RUN_3B, 5C, 6B, 7A) and
 "rotation and full 6-DOF" (RUN_6C_VAL, 8A, 9A, 9C, 10A). Every run goes through the public
@@ -48,7 +48,7 @@ PARITY_ATT_DEG = 1e-8
 def jeod_dir(data: Path) -> Path:
     d = data / "jeod"
     if not d.is_dir():
-        pytest.fail(f"JEOD reference rows missing: {d} not found (see conftest.shared_dir)")
+        pytest.fail(f"JEOD reference rows missing: {d} not found (see conftest.data_dir)")
     return d
 
 

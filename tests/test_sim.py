@@ -4,7 +4,7 @@
   scenario: point-mass Earth, typical orbit, 8 h;
 * torque-free rigid-body motion (the asymmetric ISS spinning about a principal axis: steady
   rate, closed-form attitude);
-* JEOD's logged rows of RUN_8A, RUN_9A and RUN_10A (../shared/reference/jeod).
+* JEOD's logged rows of RUN_8A, RUN_9A and RUN_10A (python/dyncomp/data/jeod).
 """
 
 from __future__ import annotations

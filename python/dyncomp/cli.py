@@ -97,10 +97,51 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_data(args: argparse.Namespace) -> int:
+    from dyncomp import data
+
+    bad = 0
+    entries = [e for e in data.registry() if args.all or not e.test_only]
+    for e in entries:
+        problem = data.check(e) if (e.test_only is False or e.location.exists()) else None
+        if e.test_only and not e.location.exists():
+            status = "not installed (test data of the source tree)"
+        elif problem is None:
+            status = "ok"
+        else:
+            status = "MISMATCH"
+            bad += 1
+        print(f"{e.path}  {status}")
+        if args.verbose or problem:
+            if problem:
+                print(f"    {problem}")
+            print(f"    sha256  {e.sha256}  ({e.size} bytes)")
+            if e.what:
+                print(f"    what    {e.what}")
+            print(f"    source  {e.source}")
+            print(f"    version {e.version}")
+            print(f"    licence {e.licence}")
+            print(f"    used by {e.used_by}")
+    print(f"DE405: {data.ephemeris_label()} (PyPI package, read through its own files)")
+    print(
+        f"{len(entries) - bad} of {len(entries)} files verified"
+        + (f", {bad} damaged" if bad else "")
+    )
+    if bad:
+        print(f"dyncomp data: error: {bad} data file(s) do not match the registry", file=sys.stderr)
+        return EXIT_FAIL
+    return EXIT_OK
+
+
 def _cmd_suite(args: argparse.Namespace) -> int:
+    from dyncomp.data import data_dir
     from dyncomp.suite import suite_main
 
-    return suite_main(args.out, args.scenarios, args.jeod_dir)
+    if args.no_jeod and args.jeod_dir:
+        raise DyncompInputError("--no-jeod and --jeod-dir exclude each other")
+    # JEOD's rows ship with the package and are compared by default
+    jeod_dir = None if args.no_jeod else (args.jeod_dir or str(data_dir() / "jeod"))
+    return suite_main(args.out, args.scenarios, jeod_dir)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -148,12 +189,21 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("rest", nargs=argparse.REMAINDER)
     s.set_defaults(func=None, delegate="compare")
 
+    s = sub.add_parser("data", help="list the data files with their provenance; verify hashes")
+    s.add_argument("-v", "--verbose", action="store_true", help="print each file's provenance")
+    s.add_argument("--all", action="store_true", help="include the test-only files (spec tables)")
+    s.set_defaults(func=_cmd_data)
+
     s = sub.add_parser("suite", help="run the whole suite on the reference federate and report")
     s.add_argument("--out", default="dyncomp-out", help="output folder (default: dyncomp-out)")
     s.add_argument("--scenarios", nargs="+", help="only these scenarios")
     s.add_argument(
         "--jeod-dir",
-        help="folder of JEOD ASCII logs (<RUN>_log_state_ASCII.csv) to compare against too",
+        help="folder of JEOD ASCII logs (<RUN>_log_state_ASCII.csv) to compare against "
+        "(default: JEOD's rows that ship with dyncomp)",
+    )
+    s.add_argument(
+        "--no-jeod", action="store_true", help="do not compare against JEOD's logged rows"
     )
     s.set_defaults(func=_cmd_suite)
     return p

@@ -138,7 +138,7 @@ def check_jeod_dir(jeod_dir: Path) -> None:
     if not jeod_dir.is_dir():
         raise DyncompInputError(
             f"--jeod-dir {jeod_dir}: no such folder (it should hold JEOD's ASCII logs named "
-            f"{JEOD_STATE_PATTERN}, e.g. ../shared/reference/jeod)"
+            f"{JEOD_STATE_PATTERN}, e.g. the package's data/jeod)"
         )
     if not any(jeod_dir.glob("*_log_state_ASCII.csv")):
         raise DyncompInputError(

@@ -57,11 +57,7 @@ fn terms_match_jeods_table_as_a_set() {
         let amp: [f64; 4] = std::array::from_fn(|k| f[6 + k].parse().unwrap());
         assert!(jeod.insert(mult, amp).is_none(), "duplicate term {mult:?}");
     }
-    assert_eq!(
-        jeod.len(),
-        106,
-        "JEOD's table must hold 106 distinct terms"
-    );
+    assert_eq!(jeod.len(), 106, "JEOD's table must hold 106 distinct terms");
     let mut matched = 0;
     let mut negated = 0;
     for (row, term) in NUTATION_IAU1980.iter().enumerate() {

@@ -9,7 +9,10 @@ use std::path::PathBuf;
 
 /// The repository's data folder, `<repo>/python/dyncomp/data`.
 pub fn data_dir() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../python/dyncomp/data"))
+    PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../python/dyncomp/data"
+    ))
 }
 
 /// `rel` under the repository's data folder. The path is not checked: readers report a
@@ -39,6 +42,10 @@ mod tests {
     fn data_dir_holds_the_registry() {
         let reg = data_path("registry.toml");
         println!("data registry = {}", reg.display());
-        assert!(reg.is_file(), "registry.toml not found at {}", reg.display());
+        assert!(
+            reg.is_file(),
+            "registry.toml not found at {}",
+            reg.display()
+        );
     }
 }

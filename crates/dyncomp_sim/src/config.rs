@@ -24,6 +24,10 @@ pub struct ScenarioConfig {
     /// Directory of the DE405 coefficient files (the `de405` package's data); `None` when
     /// no model of the scenario needs the Sun or Moon.
     pub ephemeris_dir: Option<String>,
+    /// What the ephemeris is, for the log metadata, without machine paths (e.g.
+    /// "de405 1997.1"); empty when not given.
+    #[serde(default)]
+    pub ephemeris_provenance: String,
     pub atmosphere: AtmosphereConfig,
     pub drag: DragConfig,
     pub mass: MassConfig,
@@ -91,6 +95,10 @@ pub struct FieldConfig {
     pub name: String,
     /// Resolved path of the ICGEM .gfc file (found by Python on the data search path).
     pub path: String,
+    /// What the file is, for the log metadata, without machine paths (e.g.
+    /// "GGM05C_8x8_truncated.gfc sha256:0e9d..."); empty when not given.
+    #[serde(default)]
+    pub provenance: String,
     pub degree: usize,
     pub order: usize,
 }

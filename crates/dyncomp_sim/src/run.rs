@@ -761,6 +761,18 @@ pub fn run_profiled(cfg: &ScenarioConfig, profile: bool) -> Result<RunOutput, Si
     })
 }
 
+/// A data file as the log metadata names it: its provenance when the caller gave one, else
+/// its file name (never the machine path, so two machines' logs agree).
+fn file_label<'a>(provenance: &'a str, path: &'a str) -> &'a str {
+    if !provenance.is_empty() {
+        return provenance;
+    }
+    std::path::Path::new(path)
+        .file_name()
+        .and_then(|n| n.to_str())
+        .unwrap_or(path)
+}
+
 /// What the run used, for the log metadata.
 fn describe_models(cfg: &ScenarioConfig) -> Vec<(String, String)> {
     let parity = cfg.integrator.method == "rk4_parity";
@@ -769,7 +781,7 @@ fn describe_models(cfg: &ScenarioConfig) -> Vec<(String, String)> {
     put("gravity_earth", match &cfg.gravity.field {
         None => format!("point mass, mu = {:e} m^3/s^2", cfg.gravity.mu_earth_m3ps2),
         Some(f) => format!("{} {}x{} spherical harmonics ({}), mu = {:e} m^3/s^2, r_ref = {} m, Earth-fixed frame of earth_orientation",
-            f.name, f.degree, f.order, f.path, cfg.gravity.mu_earth_m3ps2, cfg.gravity.r_ref_m),
+            f.name, f.degree, f.order, file_label(&f.provenance, &f.path), cfg.gravity.mu_earth_m3ps2, cfg.gravity.r_ref_m),
     });
     let tb = if parity {
         "direct minus indirect (JEOD original method)"
@@ -792,7 +804,10 @@ fn describe_models(cfg: &ScenarioConfig) -> Vec<(String, String)> {
     put(
         "ephemeris",
         match &cfg.ephemeris_dir {
-            Some(d) => format!("DE405 ({d}), geocentric Sun and Moon at TT"),
+            Some(d) => format!(
+                "DE405 ({}), geocentric Sun and Moon at TT",
+                file_label(&cfg.ephemeris_provenance, d)
+            ),
             None => "none".into(),
         },
     );

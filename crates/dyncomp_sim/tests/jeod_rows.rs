@@ -42,9 +42,7 @@ fn typical(duration_s: f64) -> serde_json::Value {
 
 /// All data rows of a JEOD state file as (header, rows).
 fn rows(file: &str) -> (Vec<String>, Vec<Vec<f64>>) {
-    let path = data_path(&format!("jeod/{file}"))
-        .display()
-        .to_string();
+    let path = data_path(&format!("jeod/{file}")).display().to_string();
     let text = std::fs::read_to_string(&path)
         .unwrap_or_else(|e| panic!("JEOD reference rows missing at {path}: {e}"));
     let mut lines = text.lines();

@@ -29,6 +29,8 @@ import numpy as np
 from dyncomp import DyncompInputError
 from dyncomp.catalogue import datapath
 from dyncomp.catalogue._schema import EULER_SEQUENCES, FRAMES, Field, check_table, fail
+from dyncomp.data import ephemeris_label
+from dyncomp.data import label as data_label
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
 FRAGMENT_DIR = SCENARIO_DIR / "fragments"
@@ -493,6 +495,7 @@ class Scenario:
             field = {
                 "name": name,
                 "path": str(header.path.resolve()),
+                "provenance": data_label(header.path),
                 "degree": g["degree"],
                 "order": g["order"],
             }
@@ -544,6 +547,7 @@ class Scenario:
                 "moon": {"enabled": g["moon"], "mu_m3ps2": g["mu_moon_m3ps2"]},
             },
             "ephemeris_dir": eph,
+            "ephemeris_provenance": ephemeris_label() if eph is not None else "",
             "atmosphere": {
                 "model": s["atmosphere"]["model"],
                 "f107": s["atmosphere"]["f107_sfu"],

@@ -1,6 +1,6 @@
 """JEOD / Trick ASCII logs of SIM_dyncomp -> federate logs (LOG_SCHEMA.md).
 
-Three kinds (shared/reference/jeod/COLUMNS.md):
+Three kinds (dyncomp/data/jeod/COLUMNS.md):
 
 * ``state`` (``*_log_state_ASCII.csv``): composite-body state, J2000; quaternion and
   T_parent_this are already the schema's conventions (left-transformation, scalar first;
@@ -11,7 +11,7 @@ Three kinds (shared/reference/jeod/COLUMNS.md):
 * ``aero`` (``*_log_aero.csv``): drag force/torque (structural frame) and density.
 
 Every conversion is recorded in ``meta["import"]["conversions"]``. A file that keeps only
-windows of rows of the full log (the shared reference files: ~41 of 481 rows in five windows,
+windows of rows of the full log (the shipped reference files, dyncomp/data/jeod: ~41 of 481 rows in five windows,
 first and last rows of the run included) is marked ``meta["import"]["sampling"]``; the
 comparison then accepts that the common rows do not cover every log time of the run.
 """
