@@ -97,6 +97,17 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_validate(args: argparse.Namespace) -> int:
+    from dyncomp.validate import validate
+
+    rep = validate(args.log, args.scenario)
+    if args.json:
+        print(json.dumps(rep.to_dict(), indent=1))
+    else:
+        print(rep.render())
+    return rep.exit_code()
+
+
 def _cmd_data(args: argparse.Namespace) -> int:
     from dyncomp import data
 
@@ -188,6 +199,14 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("compare", help="compare two logs against the paper's criteria")
     s.add_argument("rest", nargs=argparse.REMAINDER)
     s.set_defaults(func=None, delegate="compare")
+
+    s = sub.add_parser(
+        "validate", help="check a log (metadata, grid, consistency, t = 0 values, traps)"
+    )
+    s.add_argument("log", help="the log to check (.parquet, or .csv with its .meta.json)")
+    s.add_argument("--scenario", help="scenario id (default: the log's metadata)")
+    s.add_argument("--json", action="store_true", help="print the report as JSON")
+    s.set_defaults(func=_cmd_validate)
 
     s = sub.add_parser("data", help="list the data files with their provenance; verify hashes")
     s.add_argument("-v", "--verbose", action="store_true", help="print each file's provenance")

@@ -307,7 +307,10 @@ def render_plan() -> str:
         "R = R3(GAST) with GAST = GMST + dpsi cos(eps) (classical equation of the equinoxes). "
         "T_J2000->ECEF = R N P. P, N and the equation of the equinoxes are updated every "
         f"{fmt_num(s0['earth']['rnp_update_interval_s'])} s in JEOD, GAST at every derivative "
-        "evaluation. Logged matrices are the conventional ones (JEOD logs P, N, R transposed).",
+        "evaluation; dyncomp's reference computes all of it exactly at every evaluation (its "
+        "parity mode follows JEOD's schedule); either meets the criteria. No frame bias: J2000 "
+        "is not EME2000-of-GCRF, and the equation of the equinoxes has no IERS 1996 "
+        "complementary terms (section 10). Logged matrices are the conventional ones (JEOD logs P, N, R transposed).",
         "* Rotation matrices R1, R2, R3 are passive (frame) rotations, e.g. R1(a) = "
         "[[1,0,0],[0,c,s],[0,-s,c]].",
         "* LVLH: z = -r/|r| (nadir), y = -h/|h| (negative orbit normal), x = y x z; its "
@@ -382,10 +385,19 @@ def render_plan() -> str:
         "2. Write one file per scenario run in the format of section 8, named "
         "`<SCENARIO>.<federate>.parquet` (or `.csv` plus `.meta.json`), with `scenario` set to "
         "the scenario id and, if you can, `scenario_sha256` to the hash of section 5.",
-        "3. Check it: `dyncomp compare` (or `dyncomp import` for a JEOD/Trick CSV) reads and "
-        "validates the file and reports every problem with file, row and column.",
+        "3. Check it: `dyncomp validate <your log>` checks the metadata against the catalogue, "
+        "the time grid, the consistency of the attitude and Earth-orientation columns and the "
+        "values at t = 0 against the reference (section 11), and names the convention trap of "
+        "section 10 behind a difference (`dyncomp import` converts JEOD/Trick CSV first).",
         "4. Send the files to the comparison coordinator; the comparison is `dyncomp compare "
         "<your log> <reference log>`, against the criteria of section 6.",
         "",
+        "## 10. Conventions guide: the traps, with their measured effect",
+        "",
     ]
+    from dyncomp.conventions import guide_markdown, t0_reference_markdown
+
+    L += guide_markdown()
+    L += ["## 11. Reference values at t = 0", ""]
+    L += t0_reference_markdown()
     return "\n".join(L)
