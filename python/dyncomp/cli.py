@@ -196,6 +196,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("rest", nargs=argparse.REMAINDER)
     s.set_defaults(func=None, delegate="import")
 
+    s = sub.add_parser("export", help="export a log (CCSDS OEM/AEM, Trick CSV)")
+    s.add_argument("rest", nargs=argparse.REMAINDER)
+    s.set_defaults(func=None, delegate="export")
+
     s = sub.add_parser("compare", help="compare two logs against the paper's criteria")
     s.add_argument("rest", nargs=argparse.REMAINDER)
     s.set_defaults(func=None, delegate="compare")
@@ -239,6 +243,10 @@ def main(argv: list[str] | None = None) -> int:
         from dyncomp.importers.cli import main_import
 
         return main_import(argv[1:])
+    if argv and argv[0] == "export":
+        from dyncomp.exporters.cli import main_export
+
+        return main_export(argv[1:])
     parser = build_parser()
     try:
         args = parser.parse_args(argv)

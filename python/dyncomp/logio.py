@@ -192,6 +192,13 @@ class FederateLog:
         """(n, 3, 3) array of the matrix columns ``{stem}_{ij}``."""
         return np.stack([self.columns[n] for n in _mat(stem)], axis=1).reshape(-1, 3, 3)
 
+    @classmethod
+    def from_arrays(cls, scenario: str, federate: str, **kwargs: Any) -> FederateLog:
+        """A validated log from arrays: :func:`dyncomp.importers.builder.from_arrays`."""
+        from dyncomp.importers.builder import from_arrays
+
+        return from_arrays(scenario, federate, **kwargs)
+
     @property
     def label(self) -> str:
         fed = self.meta.get("federate", "?")
