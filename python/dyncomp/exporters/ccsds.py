@@ -30,14 +30,27 @@ TIME_SYSTEMS = ("TAI", "UTC", "TT", "GPS", "UT1")
 
 
 def _info(log: FederateLog) -> dict[str, Any]:
+    """The log's time settings; offsets that differ from the catalogue's by binary noise only
+    (the reference writes UT1-UTC = -0.4690000000000012 for -0.469) take the catalogue's
+    printed value, so that the importer (which reads the catalogue) lands on the same t_s."""
     m = log.meta
-    return {
+    info = {
         "id": m["scenario"],
         "epoch_utc": m["epoch_utc"],
         "tai_minus_utc_s": m["tai_minus_utc_s"],
         "ut1_minus_utc_s": m["ut1_minus_utc_s"],
         "tt_minus_tai_s": TT_MINUS_TAI_S,
     }
+    try:
+        from dyncomp.importers.builder import scenario_info
+
+        cat = scenario_info(m["scenario"])
+    except DyncompInputError:
+        return info
+    for key in ("tai_minus_utc_s", "ut1_minus_utc_s", "tt_minus_tai_s"):
+        if abs(float(cat[key]) - float(info[key])) <= 1e-9:
+            info[key] = cat[key]
+    return info
 
 
 def _fmt(path: Path, fmt: str | None) -> str:
@@ -53,7 +66,8 @@ def _num(x: float) -> str:
 
 
 def _comments(log: FederateLog, time_system: str, kind: str) -> list[str]:
-    m = log.meta
+    m = _info(log)
+    m.update({k: log.meta[k] for k in ("federate", "federate_version", "scenario")})
     out = [
         f"{kind} of dyncomp log {Path(log.source).name or '<log>'}: federate {m['federate']} "
         f"{m['federate_version']}, scenario {m['scenario']}",

@@ -170,7 +170,8 @@ def _read_kvn(path: Path, text: str) -> Message:
         if state in ("header", "meta"):
             m = _KV.match(line)
             if not m:
-                raise _err(path, no, f"expected KEYWORD = value, found {line[:60]!r}")
+                hint = " (META_STOP missing?)" if state == "meta" else ""
+                raise _err(path, no, f"expected KEYWORD = value, found {line[:60]!r}{hint}")
             key, val = m.group(1), _UNIT_SUFFIX.sub("", m.group(2))
             if state == "header":
                 if key in ("CCSDS_OEM_VERS", "CCSDS_AEM_VERS"):

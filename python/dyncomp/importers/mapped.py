@@ -348,7 +348,15 @@ def build_log(
     out: dict[str, np.ndarray] = {"t_s": t}
     for name, cs in spec["columns"].items():
         vals = _numbers(path, col(cs["column"], f"[columns] {name}"), cs["column"], first, parquet)
-        schema_unit = COLUMNS[name][1] if name in COLUMNS else "1"
+        schema_unit = _column_unit(name)
+        if schema_unit is None:  # an extra without a unit suffix: carried as it is
+            out[name] = vals
+            unit = cs.get("unit", units.get(cs["column"], ""))
+            conv.append(
+                f"{cs['column']!r} -> {name} (extra, unconverted"
+                + (f", unit {unit})" if unit else ")")
+            )
+            continue
         unit = cs.get("unit", units.get(cs["column"], schema_unit))
         unit = trick_unit_to_pint(unit) if unit in _TRICK_ONLY or _looks_trick(unit) else unit
         vals, c = convert(
@@ -396,6 +404,16 @@ def build_log(
     log = FederateLog(columns=out, meta=meta, source=str(path))
     validate_log(log, path)
     return log
+
+
+def _column_unit(name: str) -> str | None:
+    """Unit of a schema column, or of an ``x_`` extra from its unit suffix (``x_v_mps`` ->
+    m/s); None for an extra without a known suffix."""
+    from dyncomp.logio import _UNIT_SUFFIXES
+
+    if name in COLUMNS:
+        return COLUMNS[name][1]
+    return _UNIT_SUFFIXES.get(name.rsplit("_", 1)[-1])
 
 
 #: Trick unit strings that pint reads otherwise (or not at all)
