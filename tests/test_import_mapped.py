@@ -9,12 +9,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from dyncomp import DyncompInputError
+from dyncomp import DyncompInputError, FederateLog
 from dyncomp.cli import main
 from dyncomp.federates import run_federate
 from dyncomp.importers.builder import label_of, scenario_info
 from dyncomp.importers.mapped import import_mapped
-from dyncomp.logio import FederateLog
 
 
 @pytest.fixture(scope="module")

@@ -18,4 +18,12 @@ class DyncompInputError(ValueError):
     the file, row and column (or key) at fault and what is allowed."""
 
 
-__all__ = ["DyncompInputError", "__version__"]
+def __getattr__(name: str):  # lazy: dyncomp.logio imports this module
+    if name == "FederateLog":
+        from dyncomp.logio import FederateLog
+
+        return FederateLog
+    raise AttributeError(f"module 'dyncomp' has no attribute {name!r}")
+
+
+__all__ = ["DyncompInputError", "FederateLog", "__version__"]

@@ -293,7 +293,11 @@ def _read_xml(path: Path, data: bytes) -> Message:
     body = root.find("body")
     if body is None:
         raise _err(path, root.line, "no <body> element")
-    segs_el = [c for c in body.children if c.tag == "segment"] or [body]
+    segs_el = [c for c in body.children if c.tag == "segment"]
+    no_segment = not segs_el
+    if no_segment:
+        # Orekit's streaming XML writers put <metadata>/<data> directly in <body>
+        segs_el = [body]
     segments: list[Segment] = []
     for s_el in segs_el:
         seg: Segment | None = None
@@ -328,6 +332,8 @@ def _read_xml(path: Path, data: bytes) -> Message:
                         if old in vals:
                             vals[new] = vals.pop(old)
                     seg.rows.append(Row(ep.text, vals, rec.line))
+    for seg in segments if no_segment else []:
+        seg.comments.append("dyncomp: no <segment> element around <metadata>/<data> (accepted)")
     return Message(path, kind, "XML", version, header, segments)
 
 
@@ -786,6 +792,11 @@ def message_to_columns(msg: Message, info: dict) -> tuple[dict[str, np.ndarray],
                 "segments with different data (accelerations, attitude type) cannot form one log",
             )
         parts.append((t, cols))
+        if any(c.startswith("dyncomp: no <segment>") for c in seg.comments):
+            out.setdefault("notes", []).append(
+                f"segment at line {seg.line}: <metadata>/<data> not wrapped in <segment> (as "
+                "Orekit's streaming XML writers write them); read all the same"
+            )
         if seg.covariance_blocks:
             out.setdefault("notes", []).append(
                 f"segment at line {seg.line}: {seg.covariance_blocks} covariance matrices "
