@@ -322,7 +322,7 @@ def test_jeod_preset_on_jeod_rows(tmp_path: Path, data: Path) -> None:
 def test_trick_with_a_map_any_simulation(tmp_path: Path, data: Path, capsys) -> None:
     m = tmp_path / "map.toml"
     m.write_text(
-        'scenario = "RUN_2"\nfederate = "trick-test"\n[time]\ncolumn = '
+        'federate = "trick-test"\n[time]\ncolumn = '
         '"sys.exec.out.time"\nunit = "s"\n[columns]\nx_c_1 = { column = "drx.drt.c" }\n'
         'alt_geodetic_m = { column = "drx.drt.j", unit = "km" }\n'
     )

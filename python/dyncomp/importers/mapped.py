@@ -125,8 +125,9 @@ _TOP = {
 }
 
 
-def load_map(path: str | Path) -> dict[str, Any]:
-    """Read and check a map TOML (keys, types, schema names)."""
+def load_map(path: str | Path, scenario_given: bool = False) -> dict[str, Any]:
+    """Read and check a map TOML (keys, types, schema names); ``scenario`` may be left out
+    when the command line gives it (``scenario_given``)."""
     path = Path(path)
     try:
         doc = tomllib.loads(path.read_text(encoding="utf-8"))
@@ -139,7 +140,14 @@ def load_map(path: str | Path) -> dict[str, Any]:
         raise DyncompInputError(
             f"{path}: unknown key {bad[0]!r}; allowed: {', '.join(sorted(_TOP))}"
         )
-    for key in ("scenario", "federate"):
+    for key in (
+        ("federate",)
+        if scenario_given and "scenario" not in doc
+        else (
+            "scenario",
+            "federate",
+        )
+    ):
         if not isinstance(doc.get(key), str) or not doc[key]:
             raise DyncompInputError(f"{path}: key {key!r}: a non-empty string is required")
     t = doc.get("time")

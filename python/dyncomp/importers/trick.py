@@ -382,7 +382,7 @@ def import_trick(
         spec = preset_map(preset, list(cols), path)
         how = f"preset {preset}"
     else:
-        spec = load_map(map_path)  # type: ignore[arg-type]
+        spec = load_map(map_path, scenario_given=True)  # type: ignore[arg-type]
         how = f"map {Path(map_path).name}"  # type: ignore[arg-type]
     if federate:
         spec["federate"] = federate
