@@ -155,6 +155,27 @@ def _cmd_suite(args: argparse.Namespace) -> int:
     return suite_main(args.out, args.scenarios, jeod_dir)
 
 
+def _cmd_peers_setup(args: argparse.Namespace) -> int:
+    """Install a peer tool's runtime (e.g. GMAT: a Python 3.12 venv with gmatpy)."""
+    import importlib
+
+    from dyncomp.peers.base import PeerUnavailable
+
+    try:
+        mod = importlib.import_module(f"dyncomp.peers.{args.tool}")
+    except ModuleNotFoundError as exc:
+        raise DyncompInputError(f"no peer adapter named {args.tool!r}") from exc
+    if not hasattr(mod, "setup"):
+        print(f"{args.tool}: nothing to set up (install its extra with pip)")
+        return EXIT_OK
+    try:
+        where = mod.setup(verbose=True)
+    except PeerUnavailable as exc:
+        raise DyncompInputError(str(exc)) from exc
+    print(f"{args.tool}: ready ({where})")
+    return EXIT_OK
+
+
 def build_parser() -> argparse.ArgumentParser:
     from dyncomp.federates import FEDERATES
 
@@ -229,6 +250,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--no-jeod", action="store_true", help="do not compare against JEOD's logged rows"
     )
     s.set_defaults(func=_cmd_suite)
+
+    s = sub.add_parser("peers", help="peer tools run as federates (set-up)")
+    peers = s.add_subparsers(dest="peers_command", required=True)
+    s = peers.add_parser("setup", help="install a peer tool's runtime, e.g. `peers setup gmat`")
+    s.add_argument("tool")
+    s.set_defaults(func=_cmd_peers_setup)
     return p
 
 
