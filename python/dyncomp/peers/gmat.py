@@ -170,13 +170,20 @@ def _installed_gmatpy(py: Path) -> str | None:
     return out.stdout.strip() if out.returncode == 0 else None
 
 
+#: venvs found ready in this process (venv folder -> its Python)
+_READY: dict[str, Path] = {}
+
+
 def setup(verbose: bool = False) -> Path:
     """Create the gmatpy venv (if needed) and install gmatpy into it; returns its Python.
     The only network access of this adapter (pip from the package registry)."""
     venv = venv_dir()
     py = _venv_python(venv)
+    if _READY.get(str(venv)) == py and py.is_file():
+        return py
     want = GMATPY_REQUIREMENT.split("==")[1]
     if _installed_gmatpy(py) == want and _version_of(str(py)) == (3, 12):
+        _READY[str(venv)] = py
         return py
     base, _how = find_python()
     if not py.is_file():
@@ -197,6 +204,7 @@ def setup(verbose: bool = False) -> Path:
             f"pip could not install {GMATPY_REQUIREMENT} into {venv}: "
             f"{(r.stderr or '').strip()[-800:]}. " + _INSTALL_HINT
         )
+    _READY[str(venv)] = py
     return py
 
 
