@@ -25,17 +25,20 @@ pub enum Normalization {
 /// convention, no Condon-Shortley phase: Pbar_nm = sqrt((2-d_m0)(2n+1)(n-m)!/(n+m)!) P_nm).
 ///
 /// Coefficients are stored in a triangular array, index `n(n+1)/2 + m`; use [`GravityField::c`]
-/// and [`GravityField::s`]. Missing (n, m) lines are zero, except C00 which defaults to 1 so
-/// that the field always contains the central term.
+/// and [`GravityField::s`]. A field read from a file remembers which (n, m) the file holds:
+/// [`GravityField::check_complete`] refuses a truncation that needs an absent one (C00 defaults
+/// to 1 and degree 1 to 0 by convention; any other absent coefficient is an error, never zero).
 #[derive(Debug, Clone)]
 pub struct GravityField {
     /// `modelname` from the header (or the name given to [`GravityField::from_gfc_str`]).
     pub name: String,
+    /// The file the field was read from (as given), for error messages.
+    pub source: String,
     /// `earth_gravity_constant` [m^3/s^2].
     pub mu_m3ps2: f64,
     /// `radius`, the reference radius of the expansion [m].
     pub r_ref_m: f64,
-    /// `max_degree`.
+    /// `max_degree` (equal to the highest degree in the data: the reader checks it).
     pub max_degree: usize,
     /// `tide_system` as written (e.g. "tide_free", "zero_tide"), or "unknown".
     pub tide_system: String,
@@ -45,12 +48,24 @@ pub struct GravityField {
     pub c: Vec<f64>,
     /// Fully normalised S_nm, index `n(n+1)/2 + m`.
     pub s: Vec<f64>,
+    /// 1-based line of each coefficient in the file, 0 when absent; empty when every
+    /// coefficient is given (a field built by [`GravityField::from_coefficients`]).
+    lines: Vec<usize>,
+    /// Line of `end_of_head` (where the data begins).
+    head_end_line: usize,
 }
 
 /// Triangular index of (n, m).
 #[inline]
 pub(crate) fn tri(n: usize, m: usize) -> usize {
     n * (n + 1) / 2 + m
+}
+
+/// Number of coefficients (N+1)(N+2)/2 of a degree-N triangle, None when it overflows.
+fn tri_len(nmax: usize) -> Option<usize> {
+    let a = nmax.checked_add(1)?;
+    let b = nmax.checked_add(2)?;
+    (a as u128 * b as u128 / 2).try_into().ok()
 }
 
 /// Factor N_nm with Pbar_nm = N_nm P_nm: sqrt((2 - d_m0)(2n+1)(n-m)!/(n+m)!) (Heiskanen &
@@ -75,8 +90,73 @@ fn parse_real(tok: &str) -> Option<f64> {
     }
 }
 
+/// Largest plausible |Cbar_nm|, |Sbar_nm| for n >= 1. For a point mass at radius a <= R (the
+/// reference radius) the fully normalised coefficients are (a/R)^n Pbar_nm(sin phi) {cos, sin}
+/// (m lambda) / (2n+1), and |Pbar_nm| <= sqrt(2(2n+1)), so |Cbar_nm| <= sqrt(2/(2n+1)) < 1; a body
+/// whose mass lies inside the reference sphere is a positive mixture of point masses, so the
+/// same bound holds (Earth's largest is |Cbar_20| = 4.8e-4; small irregular bodies reach ~0.1).
+pub const MAX_ABS_COEFFICIENT: f64 = 1.0;
+/// Largest accepted |C00 - 1|: C00 scales the header's GM; a file whose C00 is farther from 1
+/// than this disagrees with its own `earth_gravity_constant` (GM is known to ~1e-9).
+pub const MAX_C00_DEVIATION: f64 = 1e-3;
+/// Plausible range of GM / R^2 [m/s^2] (the surface gravity the header implies): from the
+/// smallest bodies with harmonic fields (km-size asteroids, ~5e-5 m/s^2) to the Sun (274 m/s^2),
+/// with margin. A GM in km^3/s^2 or a radius in km falls outside by a factor >= 1e3.
+pub const SURFACE_GRAVITY_RANGE_MPS2: (f64, f64) = (1e-6, 1e3);
+/// A dense triangle of (N+1)(N+2)/2 coefficients is allocated only when the file holds at least
+/// about half of them: at most `2 * lines + DENSITY_SLACK` slots (the slack admits small
+/// synthetic files that list a few terms, e.g. a J2-only field).
+const DENSITY_SLACK: usize = 64;
+
+/// (n, m) of triangular index k.
+fn untri(k: usize) -> (usize, usize) {
+    let mut n = (((8.0 * k as f64 + 1.0).sqrt() - 1.0) / 2.0) as usize;
+    while tri(n + 1, 0) <= k {
+        n += 1;
+    }
+    while tri(n, 0) > k {
+        n -= 1;
+    }
+    (n, k - tri(n, 0))
+}
+
+/// The first (n, m) with n >= 2 (in degree-then-order sequence) absent from `have` (sorted).
+fn first_absent(have: &[(usize, usize)]) -> (usize, usize) {
+    let mut want = (2usize, 0usize);
+    for &h in have.iter().filter(|h| h.0 >= 2) {
+        if h != want {
+            return want;
+        }
+        want = if want.1 == want.0 {
+            (want.0 + 1, 0)
+        } else {
+            (want.0, want.1 + 1)
+        };
+    }
+    want
+}
+
+/// One `gfc` line as read (values as written in the file's normalisation).
+struct Entry {
+    n: usize,
+    m: usize,
+    c: f64,
+    s: f64,
+    line: usize,
+}
+
+/// Header keywords the reader uses (each may appear once).
+const USED_KEYS: [&str; 6] = [
+    "modelname",
+    "earth_gravity_constant",
+    "radius",
+    "max_degree",
+    "norm",
+    "tide_system",
+];
+
 impl GravityField {
-    /// Read an ICGEM `.gfc` file. Errors name the file and, for data errors, the line.
+    /// Read an ICGEM `.gfc` file. Errors name the file and the line.
     pub fn from_gfc_file(path: impl AsRef<Path>) -> Result<Self, GravityError> {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path).map_err(|source| GravityError::Io {
@@ -88,9 +168,22 @@ impl GravityField {
 
     /// Parse `.gfc` text; `name` identifies the source in error messages (a file name) and is
     /// the field name when the header has no `modelname`.
+    ///
+    /// Refused, naming the line: a missing or repeated `earth_gravity_constant`, `radius`,
+    /// `max_degree` or `norm`; GM/R^2 outside [`SURFACE_GRAVITY_RANGE_MPS2`]; a `max_degree`
+    /// other than the highest degree in the data, or one the data fills less than half of;
+    /// malformed, non-finite or duplicate coefficients, m > n, S(n, 0) != 0, |C00 - 1| >
+    /// [`MAX_C00_DEVIATION`], and |Cbar|, |Sbar| > [`MAX_ABS_COEFFICIENT`] for n >= 1. Sizes
+    /// are bounded by the data: nothing is allocated from the header's `max_degree` alone.
     pub fn from_gfc_str(text: &str, name: &str) -> Result<Self, GravityError> {
+        let file = || name.to_string();
         let perr = |line: usize, msg: String| GravityError::Parse {
-            file: name.to_string(),
+            file: file(),
+            line,
+            msg,
+        };
+        let herr = |line: usize, msg: String| GravityError::Header {
+            file: file(),
             line,
             msg,
         };
@@ -98,69 +191,99 @@ impl GravityField {
             .lines()
             .any(|l| l.trim_start().starts_with("begin_of_head"));
         let mut in_head = !has_begin;
-        let mut head_done = false;
+        let mut head_end: Option<usize> = None;
         let mut modelname: Option<String> = None;
         let mut mu: Option<f64> = None;
         let mut radius: Option<f64> = None;
         let mut max_degree: Option<usize> = None;
-        let mut norm = Normalization::FullyNormalized;
+        let mut norm: Option<Normalization> = None;
         let mut tide = "unknown".to_string();
-        let mut c: Vec<f64> = Vec::new();
-        let mut s: Vec<f64> = Vec::new();
-        let mut seen: Vec<bool> = Vec::new();
+        let mut key_line = [0usize; USED_KEYS.len()];
+        let mut entries: Vec<Entry> = Vec::new();
+        let mut first_line_of: std::collections::HashMap<(usize, usize), usize> =
+            std::collections::HashMap::new();
+        let mut last_line = 0;
 
         for (i, raw) in text.lines().enumerate() {
             let lineno = i + 1;
+            last_line = lineno;
             let mut toks = raw.split_whitespace();
             let Some(key) = toks.next() else { continue };
-            if !head_done {
+            if head_end.is_none() {
                 if key.starts_with("begin_of_head") {
                     in_head = true;
                     continue;
                 }
                 if key.starts_with("end_of_head") {
-                    head_done = true;
-                    let (Some(_), Some(_), Some(nmax)) = (mu, radius, max_degree) else {
-                        let mut missing = Vec::new();
-                        if mu.is_none() {
-                            missing.push("earth_gravity_constant");
-                        }
-                        if radius.is_none() {
-                            missing.push("radius");
-                        }
-                        if max_degree.is_none() {
-                            missing.push("max_degree");
-                        }
-                        return Err(GravityError::Header {
-                            file: name.to_string(),
-                            msg: format!(
-                                "header (ending at line {lineno}) lacks {}",
+                    head_end = Some(lineno);
+                    let mut missing = Vec::new();
+                    if mu.is_none() {
+                        missing.push("earth_gravity_constant");
+                    }
+                    if radius.is_none() {
+                        missing.push("radius");
+                    }
+                    if max_degree.is_none() {
+                        missing.push("max_degree");
+                    }
+                    if norm.is_none() {
+                        missing.push("norm");
+                    }
+                    if !missing.is_empty() {
+                        return Err(herr(
+                            lineno,
+                            format!(
+                                "the header (ending here) lacks {} (required: \
+                                 earth_gravity_constant, radius, max_degree, norm)",
                                 missing.join(", ")
                             ),
-                        });
-                    };
-                    let len = tri(nmax, nmax) + 1;
-                    c = vec![0.0; len];
-                    s = vec![0.0; len];
-                    seen = vec![false; len];
+                        ));
+                    }
+                    let (gm, r) = (mu.unwrap_or_default(), radius.unwrap_or_default());
+                    let g = gm / (r * r);
+                    let (lo, hi) = SURFACE_GRAVITY_RANGE_MPS2;
+                    if !(lo..=hi).contains(&g) {
+                        let l_mu = key_line[1];
+                        let l_r = key_line[2];
+                        return Err(herr(
+                            l_mu,
+                            format!(
+                                "`earth_gravity_constant` {gm:e} m^3/s^2 and `radius` {r} m \
+                                 (line {l_r}) give a surface gravity GM/R^2 = {g:.3e} m/s^2, \
+                                 outside the plausible {lo:e}..{hi:e} m/s^2: wrong units (km \
+                                 instead of m?) or a wrong value"
+                            ),
+                        ));
+                    }
                     continue;
                 }
                 if !in_head {
                     continue;
                 }
-                let val = toks.next();
-                let need = |v: Option<&'_ str>| -> Result<String, GravityError> {
-                    v.map(str::to_string)
-                        .ok_or_else(|| perr(lineno, format!("header keyword `{key}` has no value")))
+                let Some(k) = USED_KEYS.iter().position(|&u| u == key) else {
+                    continue; // product_type, errors, key, generating_institute, ...: not needed
                 };
+                if key_line[k] != 0 {
+                    return Err(herr(
+                        lineno,
+                        format!(
+                            "header keyword `{key}` repeated (first on line {}): which one \
+                             holds is ambiguous",
+                            key_line[k]
+                        ),
+                    ));
+                }
+                key_line[k] = lineno;
+                let v = toks
+                    .next()
+                    .ok_or_else(|| herr(lineno, format!("header keyword `{key}` has no value")))?;
                 match key {
-                    "modelname" => modelname = Some(need(val)?),
+                    "modelname" => modelname = Some(v.to_string()),
                     "earth_gravity_constant" | "radius" => {
-                        let v = need(val)?;
-                        let x = parse_real(&v)
+                        let x = parse_real(v)
                             .filter(|x| x.is_finite() && *x > 0.0)
                             .ok_or_else(|| {
-                                perr(
+                                herr(
                                     lineno,
                                     format!("`{key}` must be a positive number, got `{v}`"),
                                 )
@@ -172,31 +295,29 @@ impl GravityField {
                         }
                     }
                     "max_degree" => {
-                        let v = need(val)?;
                         max_degree = Some(v.parse().map_err(|_| {
-                            perr(
+                            herr(
                                 lineno,
-                                format!("`max_degree` must be an integer, got `{v}`"),
+                                format!("`max_degree` must be a non-negative integer, got `{v}`"),
                             )
                         })?);
                     }
                     "norm" => {
-                        norm = match need(val)?.as_str() {
+                        norm = Some(match v {
                             "fully_normalized" => Normalization::FullyNormalized,
                             "unnormalized" => Normalization::Unnormalized,
                             other => {
-                                return Err(perr(
+                                return Err(herr(
                                     lineno,
                                     format!(
-                                        "unsupported norm `{other}` (expected fully_normalized \
-                                         or unnormalized)"
+                                        "`norm`: unsupported `{other}` (expected \
+                                         fully_normalized or unnormalized)"
                                     ),
                                 ))
                             }
-                        }
+                        })
                     }
-                    "tide_system" => tide = need(val)?,
-                    _ => {} // product_type, errors, key, generating_institute, ...: not needed
+                    _ => tide = v.to_string(), // tide_system
                 }
                 continue;
             }
@@ -243,43 +364,201 @@ impl GravityField {
                     format!("(n, m) = ({n}, {m}) outside 0 <= m <= n <= max_degree = {nmax}"),
                 ));
             }
-            let cv = parse_real(fields[2])
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| perr(lineno, format!("C value `{}` is not a number", fields[2])))?;
-            let sv = parse_real(fields[3])
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| perr(lineno, format!("S value `{}` is not a number", fields[3])))?;
-            let k = tri(n, m);
-            if seen[k] {
-                return Err(perr(lineno, format!("duplicate coefficient ({n}, {m})")));
-            }
-            seen[k] = true;
-            let f = match norm {
-                Normalization::FullyNormalized => 1.0,
-                Normalization::Unnormalized => 1.0 / norm_factor(n, m),
+            let value = |col: &str, tok: &str| {
+                parse_real(tok).filter(|x| x.is_finite()).ok_or_else(|| {
+                    perr(
+                        lineno,
+                        format!("gfc ({n}, {m}): {col} value `{tok}` is not a finite number"),
+                    )
+                })
             };
-            c[k] = cv * f;
-            s[k] = sv * f;
-        }
-        if !head_done {
-            return Err(GravityError::Header {
-                file: name.to_string(),
-                msg: "no `end_of_head` line: not an ICGEM .gfc file".to_string(),
+            let cv = value("C", fields[2])?;
+            let sv = value("S", fields[3])?;
+            if m == 0 && sv != 0.0 {
+                return Err(perr(
+                    lineno,
+                    format!(
+                        "gfc ({n}, 0): S value `{}` must be 0 (S_n0 multiplies sin(0) and does \
+                         not exist)",
+                        fields[3]
+                    ),
+                ));
+            }
+            if let Some(first) = first_line_of.insert((n, m), lineno) {
+                return Err(perr(
+                    lineno,
+                    format!("duplicate coefficient ({n}, {m}): also on line {first}"),
+                ));
+            }
+            entries.push(Entry {
+                n,
+                m,
+                c: cv,
+                s: sv,
+                line: lineno,
             });
         }
-        if !seen[0] {
+        let Some(head_end_line) = head_end else {
+            return Err(herr(
+                last_line.max(1),
+                "no `end_of_head` line up to the end of the file: not an ICGEM .gfc file"
+                    .to_string(),
+            ));
+        };
+        let (Some(mu), Some(r_ref), Some(nmax), Some(norm)) = (mu, radius, max_degree, norm) else {
+            unreachable!("checked at end_of_head")
+        };
+        let l_max = key_line[3];
+        let Some(top) = entries
+            .iter()
+            .max_by_key(|e| (e.n, std::cmp::Reverse(e.line)))
+        else {
+            return Err(herr(
+                head_end_line,
+                "no `gfc` coefficient line after the header".to_string(),
+            ));
+        };
+        let first_gap = || {
+            let mut have: Vec<(usize, usize)> = entries.iter().map(|e| (e.n, e.m)).collect();
+            have.sort_unstable();
+            let (n, m) = first_absent(&have);
+            format!("the first missing coefficient is ({n}, {m})")
+        };
+        if top.n != nmax {
+            return Err(herr(
+                l_max,
+                format!(
+                    "header `max_degree` {nmax} disagrees with the data, whose highest degree \
+                     is {} (line {}); {}: truncated file or wrong header?",
+                    top.n,
+                    top.line,
+                    first_gap()
+                ),
+            ));
+        }
+        // Bound the allocation by the data: a degree-N triangle only when the data fills it.
+        let len = tri_len(nmax).filter(|&l| l <= 2 * entries.len() + DENSITY_SLACK);
+        let Some(len) = len else {
+            return Err(herr(
+                l_max,
+                format!(
+                    "header `max_degree` {nmax} needs (N+1)(N+2)/2 = {} coefficients but the \
+                     data holds {} `gfc` lines ({}): too incomplete to be a degree-{nmax} field",
+                    tri_len(nmax).map_or("more than 2^64".to_string(), |l| l.to_string()),
+                    entries.len(),
+                    first_gap()
+                ),
+            ));
+        };
+        let mut c = vec![0.0; len];
+        let mut s = vec![0.0; len];
+        let mut lines = vec![0usize; len];
+        for e in &entries {
+            let f = match norm {
+                Normalization::FullyNormalized => 1.0,
+                Normalization::Unnormalized => 1.0 / norm_factor(e.n, e.m),
+            };
+            let (cb, sb) = (e.c * f, e.s * f);
+            let as_written = |x: f64, xb: f64| match norm {
+                Normalization::FullyNormalized => format!("{x:e}"),
+                Normalization::Unnormalized => format!("{x:e} (unnormalised; {xb:e} normalised)"),
+            };
+            if e.n == 0 {
+                let plausible = (cb - 1.0).abs() <= MAX_C00_DEVIATION; // false for NaN
+                if !plausible {
+                    return Err(perr(
+                        e.line,
+                        format!(
+                            "gfc (0, 0): C = {} must be 1 within {MAX_C00_DEVIATION:e}: C00 \
+                             scales `earth_gravity_constant`, and a C00 this far from 1 \
+                             disagrees with the header's GM",
+                            as_written(e.c, cb)
+                        ),
+                    ));
+                }
+            } else {
+                for (col, x, xb) in [("C", e.c, cb), ("S", e.s, sb)] {
+                    let plausible = xb.abs() <= MAX_ABS_COEFFICIENT; // false for NaN
+                    if !plausible {
+                        return Err(perr(
+                            e.line,
+                            format!(
+                                "gfc ({}, {}): {col} = {} is implausible for a fully normalised \
+                                 coefficient (|{col}bar_nm| <= {MAX_ABS_COEFFICIENT} for any \
+                                 body inside its reference sphere; Earth's largest is 4.8e-4)",
+                                e.n,
+                                e.m,
+                                as_written(x, xb)
+                            ),
+                        ));
+                    }
+                }
+            }
+            let k = tri(e.n, e.m);
+            c[k] = cb;
+            s[k] = sb;
+            lines[k] = e.line;
+        }
+        if lines[0] == 0 {
             c[0] = 1.0;
         }
         Ok(GravityField {
             name: modelname.unwrap_or_else(|| name.to_string()),
-            mu_m3ps2: mu.unwrap_or_default(),
-            r_ref_m: radius.unwrap_or_default(),
-            max_degree: max_degree.unwrap_or_default(),
+            source: name.to_string(),
+            mu_m3ps2: mu,
+            r_ref_m: r_ref,
+            max_degree: nmax,
             tide_system: tide,
             norm_in_file: norm,
             c,
             s,
+            lines,
+            head_end_line,
         })
+    }
+
+    /// Check that the file holds every coefficient a `degree` x `order` truncation uses
+    /// (2 <= n <= degree, m <= min(n, order); C00 and degree 1 have conventional defaults).
+    /// The error names the first absent (n, m) and the line where it was expected.
+    pub fn check_complete(&self, degree: usize, order: usize) -> Result<(), GravityError> {
+        if self.lines.is_empty() {
+            return Ok(());
+        }
+        for n in 2..=degree.min(self.max_degree) {
+            for m in 0..=n.min(order) {
+                let k = tri(n, m);
+                if self.lines[k] != 0 {
+                    continue;
+                }
+                let prev = (0..k).rev().find(|&j| self.lines[j] != 0);
+                let (line, after) = match prev {
+                    Some(j) => {
+                        let (pn, pm) = untri(j);
+                        (
+                            self.lines[j] + 1,
+                            format!("expected after line {}, `gfc {pn} {pm}`", self.lines[j]),
+                        )
+                    }
+                    None => (
+                        self.head_end_line + 1,
+                        format!(
+                            "expected after `end_of_head` on line {}",
+                            self.head_end_line
+                        ),
+                    ),
+                };
+                return Err(GravityError::Missing {
+                    file: self.source.clone(),
+                    line,
+                    n,
+                    m,
+                    degree,
+                    order,
+                    after,
+                });
+            }
+        }
+        Ok(())
     }
 
     /// A field from fully normalised coefficient arrays (triangular, index `n(n+1)/2 + m`).
@@ -291,13 +570,13 @@ impl GravityField {
         c: Vec<f64>,
         s: Vec<f64>,
     ) -> Result<Self, GravityError> {
-        let len = tri(max_degree, max_degree) + 1;
-        if c.len() != len || s.len() != len {
+        let len = tri_len(max_degree);
+        if len != Some(c.len()) || len != Some(s.len()) {
             return Err(GravityError::Degree {
                 field: name.to_string(),
                 msg: format!(
-                    "coefficient arrays must have (N+1)(N+2)/2 = {len} entries for max_degree \
-                     {max_degree}, got C {} and S {}",
+                    "coefficient arrays must have (N+1)(N+2)/2 = {len:?} entries for \
+                     max_degree {max_degree}, got C {} and S {}",
                     c.len(),
                     s.len()
                 ),
@@ -305,6 +584,7 @@ impl GravityField {
         }
         Ok(GravityField {
             name: name.to_string(),
+            source: name.to_string(),
             mu_m3ps2,
             r_ref_m,
             max_degree,
@@ -312,6 +592,8 @@ impl GravityField {
             norm_in_file: Normalization::FullyNormalized,
             c,
             s,
+            lines: Vec::new(),
+            head_end_line: 0,
         })
     }
 

@@ -114,7 +114,8 @@ impl CxSum {
 
 impl SphericalHarmonics {
     /// Model of `field` truncated to `degree` x `order` (terms n <= degree, m <= min(n, order)),
-    /// central term included. Errors if degree exceeds the field's or order exceeds degree.
+    /// central term included. Errors if degree exceeds the field's or order exceeds degree,
+    /// or if the file lacks a coefficient the truncation uses ([`GravityField::check_complete`]).
     pub fn new(field: &GravityField, degree: usize, order: usize) -> Result<Self, GravityError> {
         if degree > field.max_degree {
             return Err(GravityError::Degree {
@@ -131,6 +132,7 @@ impl SphericalHarmonics {
                 msg: format!("requested order {order} exceeds the requested degree {degree}"),
             });
         }
+        field.check_complete(degree, order)?;
         let nt = degree + 2;
         let mt = (order + 2).min(nt);
         let mut col_off = Vec::with_capacity(mt + 1);
