@@ -428,7 +428,7 @@ impl GravityField {
             return Err(herr(
                 l_max,
                 format!(
-                    "header `max_degree` {nmax} disagrees with the data, whose highest degree \
+                    "header max_degree {nmax} disagrees with the data, whose highest degree \
                      is {} (line {}); {}: truncated file or wrong header?",
                     top.n,
                     top.line,
@@ -442,7 +442,7 @@ impl GravityField {
             return Err(herr(
                 l_max,
                 format!(
-                    "header `max_degree` {nmax} needs (N+1)(N+2)/2 = {} coefficients but the \
+                    "header max_degree {nmax} needs (N+1)(N+2)/2 = {} coefficients but the \
                      data holds {} `gfc` lines ({}): too incomplete to be a degree-{nmax} field",
                     tri_len(nmax).map_or("more than 2^64".to_string(), |l| l.to_string()),
                     entries.len(),

@@ -16,7 +16,9 @@ mod point;
 mod sph;
 
 pub use error::GravityError;
-pub use gfc::{GravityField, Normalization};
+pub use gfc::{
+    GravityField, Normalization, MAX_ABS_COEFFICIENT, MAX_C00_DEVIATION, SURFACE_GRAVITY_RANGE_MPS2,
+};
 pub use point::{
     accel_point_mass, accel_third_body, accel_third_body_direct, battin_f, gradient_point_mass,
     gradient_third_body,

@@ -148,7 +148,7 @@ fn d10_file_cut_before_53_is_refused() {
         r,
         &path,
         lmax,
-        &["`max_degree` 8", "highest degree is 5", "(5, 3)"],
+        &["max_degree 8 disagrees", "highest degree is 5", "(5, 3)"],
     );
     // with the header edited to agree (max_degree 5) the gap is named at 5x5, not at 5x2
     let cut5 = edit(&cut, &["max_degree"], Some("max_degree 5"));
@@ -284,7 +284,7 @@ fn header_missing_repeated_or_disagreeing_is_refused() {
         r,
         &path,
         lmax,
-        &["`max_degree` 9 disagrees", "highest degree is 8", "(9, 0)"],
+        &["max_degree 9 disagrees", "highest degree is 8", "(9, 0)"],
     );
     let l80 = line_of(&src, &["gfc", "8", "0"]);
     let (path, r) = load(
@@ -356,7 +356,7 @@ fn d11_huge_max_degree_does_not_allocate() {
         let t0 = std::time::Instant::now();
         let text = edit(&src, &["max_degree"], Some(&format!("max_degree {big}")));
         let (path, r) = load("d11", "big.gfc", &text);
-        expect_err(r, &path, lmax, &[&format!("`max_degree` {big} disagrees")]);
+        expect_err(r, &path, lmax, &[&format!("max_degree {big} disagrees")]);
         // data that reaches the claimed degree with a single line: too sparse to allocate
         let text = format!("{text}gfc {big} 0 1e-9 0\n");
         let (path, r) = load("d11", "big_line.gfc", &text);

@@ -114,7 +114,9 @@ fn with_model<T>(
 }
 
 /// Read a .gfc file: header values and fully normalised C, S as (N+1)x(N+1) nested lists
-/// (zero for m > n).
+/// (zero for m > n, and for an (n, m) the file does not list: `SphericalHarmonics` refuses
+/// those at the degree and order it uses). N is bounded by the data (the reader refuses a
+/// `max_degree` the data does not fill), so the lists are never larger than the file.
 #[pyfunction]
 fn load_gfc<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyDict>> {
     let f = g::GravityField::from_gfc_file(&path).map_err(to_py_err)?;
@@ -226,6 +228,13 @@ fn gradient_third_body(r_vehicle: Vec3, r_body: Vec3, mu_body: f64) -> Mat3 {
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    // The .gfc plausibility limits, for the catalogue's header check (one source of truth).
+    m.add(
+        "GFC_SURFACE_GRAVITY_RANGE_MPS2",
+        g::SURFACE_GRAVITY_RANGE_MPS2,
+    )?;
+    m.add("GFC_MAX_ABS_COEFFICIENT", g::MAX_ABS_COEFFICIENT)?;
+    m.add("GFC_MAX_C00_DEVIATION", g::MAX_C00_DEVIATION)?;
     m.add_class::<PySphericalHarmonics>()?;
     m.add_function(wrap_pyfunction!(load_gfc, m)?)?;
     m.add_function(wrap_pyfunction!(sph_accel, m)?)?;

@@ -271,8 +271,14 @@ fn build_env(cfg: &ScenarioConfig) -> Result<Env, SimError> {
                     fc.name, gf.mu_m3ps2, gf.r_ref_m, cfg.gravity.mu_earth_m3ps2, cfg.gravity.r_ref_m)));
             }
             Some(
-                SphericalHarmonics::new(&gf, fc.degree, fc.order)
-                    .map_err(|e| invalid(cfg, "gravity.field.degree", e.to_string()))?,
+                SphericalHarmonics::new(&gf, fc.degree, fc.order).map_err(|e| match e {
+                    // the file lacks a coefficient the truncation uses: bad data, not a setting
+                    dyncomp_gravity::GravityError::Missing { .. } => SimError::Data {
+                        path: fc.path.clone(),
+                        reason: e.to_string(),
+                    },
+                    _ => invalid(cfg, "gravity.field.degree", e.to_string()),
+                })?,
             )
         }
     };

@@ -23,7 +23,9 @@ that has one.
 from __future__ import annotations
 
 import importlib.util
+import math
 import os
+import re
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from importlib.metadata import entry_points
@@ -119,48 +121,135 @@ def find_gravity_file(field_name: str, search_path: list[Path] | None = None) ->
     )
 
 
-_HEADER_KEYS = ("max_degree", "earth_gravity_constant", "radius")
+#: header keywords the Rust reader (crates/dyncomp_gravity/src/gfc.rs) uses; each may appear once
+_USED_KEYS = ("modelname", "earth_gravity_constant", "radius", "max_degree", "norm", "tide_system")
+#: the header keywords a .gfc file must have
+_REQUIRED_KEYS = ("earth_gravity_constant", "radius", "max_degree", "norm")
+_NORMS = ("fully_normalized", "unnormalized")
+#: a real as Rust's f64 parser reads it after the Fortran D exponent became E (no "1_0", no hex)
+_REAL = re.compile(
+    r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?|[+-]?(?:inf|infinity|nan)",
+    re.IGNORECASE,
+)
+_UINT = re.compile(r"\+?[0-9]+")
+_USIZE_MAX = 2**64 - 1
+
+
+def _gfc_real(token: str) -> float | None:
+    """A real of a .gfc file (E or Fortran D exponent), None when not a number."""
+    t = token.replace("D", "E").replace("d", "E") if ("D" in token or "d" in token) else token
+    return float(t) if _REAL.fullmatch(t) else None
 
 
 def read_gfc_header(path: str | os.PathLike[str]) -> GfcHeader:
-    """Read the header of an ICGEM .gfc file (up to ``end_of_head``)."""
+    """Read and check the header of an ICGEM .gfc file (up to ``end_of_head``).
+
+    The checks are those of the Rust reader (docs/models/gravity.md, "Input validation"), so
+    that ``dyncomp run`` and ``suite`` refuse a bad header before any simulation: the keywords
+    ``earth_gravity_constant``, ``radius``, ``max_degree`` and ``norm`` present, each used
+    keyword at most once, positive finite GM and radius whose surface gravity GM/R^2 is
+    plausible, ``max_degree`` a non-negative integer, ``norm`` fully_normalized or
+    unnormalized. Errors are ``DyncompInputError`` naming ``file:line:`` and the keyword. The
+    data lines (completeness, sizes, values) are checked by the Rust reader when the field is
+    loaded.
+    """
+    from dyncomp import _core
+
     p = Path(path)
+
+    def fail(line: int, msg: str) -> DyncompInputError:
+        return DyncompInputError(f"{p}:{line}: {msg}")
+
+    def decode(b: bytes, line: int) -> str:
+        try:
+            return b.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise fail(line, f"not UTF-8 text ({exc.reason} at byte {exc.start})") from None
+
+    # The head: the lines up to end_of_head (or the whole file when there is none).
     head: list[str] = []
-    found_end = False
-    with p.open(encoding="utf-8", errors="replace") as fh:
-        for line in fh:
-            if line.startswith("end_of_head"):
-                found_end = True
+    end_line = 0
+    with p.open("rb") as fh:
+        for i, b in enumerate(fh, start=1):
+            t = decode(b, i)
+            head.append(t)
+            toks = t.split()
+            if toks and toks[0].startswith("end_of_head"):
+                end_line = i
                 break
-            if line.startswith("begin_of_head"):
-                head = []  # free text before begin_of_head is not header
-                continue
-            head.append(line)
+        # As in the Rust reader: without a begin_of_head anywhere in the file, the header
+        # keywords are read from the first line; with one, only after it.
+        has_begin = any(t.lstrip().startswith("begin_of_head") for t in head)
+        if not has_begin:
+            has_begin = any(b.lstrip().startswith(b"begin_of_head") for b in fh)
+    in_head = not has_begin
     values: dict[str, str] = {}
-    for line in head:
-        parts = line.split()
-        if len(parts) >= 2 and parts[0] in (*_HEADER_KEYS, "norm", "tide_system", "modelname"):
-            values.setdefault(parts[0], parts[1])
-    if not found_end:
-        raise DyncompInputError(f"{p}: not an ICGEM .gfc file (no 'end_of_head' line)")
-    missing = [k for k in _HEADER_KEYS if k not in values]
-    if missing:
-        raise DyncompInputError(
-            f"{p}: ICGEM header lacks {', '.join(missing)} (required: {', '.join(_HEADER_KEYS)})"
+    key_line: dict[str, int] = {}
+    for i, t in enumerate(head[:-1] if end_line else head, start=1):
+        toks = t.split()
+        if not toks:
+            continue
+        key = toks[0]
+        if key.startswith("begin_of_head"):
+            in_head = True
+            continue
+        if not in_head or key not in _USED_KEYS:
+            continue
+        if key in key_line:
+            raise fail(
+                i,
+                f"header keyword `{key}` repeated (first on line {key_line[key]}): which one "
+                "holds is ambiguous",
+            )
+        key_line[key] = i
+        if len(toks) < 2:
+            raise fail(i, f"header keyword `{key}` has no value")
+        values[key] = toks[1]
+    if not end_line:
+        raise fail(
+            max(len(head), 1),
+            "no `end_of_head` line up to the end of the file: not an ICGEM .gfc file",
         )
-    try:
-        max_degree = int(values["max_degree"])
-        gm = float(values["earth_gravity_constant"])
-        radius = float(values["radius"])
-    except ValueError as exc:
-        raise DyncompInputError(f"{p}: unreadable ICGEM header value: {exc}") from None
+    missing = [k for k in _REQUIRED_KEYS if k not in values]
+    if missing:
+        raise fail(
+            end_line,
+            f"the header (ending here) lacks {', '.join(missing)} "
+            f"(required: {', '.join(_REQUIRED_KEYS)})",
+        )
+    reals: dict[str, float] = {}
+    for k in ("earth_gravity_constant", "radius"):
+        x = _gfc_real(values[k])
+        if x is None or not math.isfinite(x) or x <= 0.0:
+            raise fail(key_line[k], f"`{k}` must be a positive number, got `{values[k]}`")
+        reals[k] = x
+    v = values["max_degree"]
+    if not _UINT.fullmatch(v) or int(v) > _USIZE_MAX:
+        raise fail(
+            key_line["max_degree"], f"`max_degree` must be a non-negative integer, got `{v}`"
+        )
+    if values["norm"] not in _NORMS:
+        raise fail(
+            key_line["norm"],
+            f"`norm`: unsupported `{values['norm']}` (expected fully_normalized or unnormalized)",
+        )
+    gm, r = reals["earth_gravity_constant"], reals["radius"]
+    g = gm / (r * r)
+    lo, hi = _core.GFC_SURFACE_GRAVITY_RANGE_MPS2
+    if not lo <= g <= hi:
+        raise fail(
+            key_line["earth_gravity_constant"],
+            f"`earth_gravity_constant` {gm!r} m^3/s^2 and `radius` {r!r} m (line "
+            f"{key_line['radius']}) give a surface gravity GM/R^2 = {g:.3e} m/s^2, outside the "
+            f"plausible {lo!r}..{hi!r} m/s^2: wrong units (km instead of m?) or a wrong value",
+        )
     return GfcHeader(
         path=p,
         modelname=values.get("modelname", p.stem),
-        max_degree=max_degree,
+        max_degree=int(v),
         earth_gravity_constant=gm,
-        radius=radius,
-        norm=values.get("norm", "fully_normalized"),
+        radius=r,
+        norm=values["norm"],
         tide_system=values.get("tide_system", "unknown"),
     )
 
