@@ -27,8 +27,12 @@ def _block_network() -> None:
     """Make every connection attempt of this process fail (and remember it)."""
 
     def refuse(*args: Any, **kwargs: Any) -> Any:
-        _NETWORK_ATTEMPTS.append(repr(args[1:] if args and isinstance(args[0], socket.socket) else args))
-        raise OSError("dyncomp basilisk runner: network access is blocked (no download at run time)")
+        _NETWORK_ATTEMPTS.append(
+            repr(args[1:] if args and isinstance(args[0], socket.socket) else args)
+        )
+        raise OSError(
+            "dyncomp basilisk runner: network access is blocked (no download at run time)"
+        )
 
     socket.socket.connect = refuse  # type: ignore[method-assign]
     socket.socket.connect_ex = refuse  # type: ignore[method-assign]
@@ -37,7 +41,7 @@ def _block_network() -> None:
 
 
 def _ns(t_s: float) -> int:
-    return int(round(t_s * 1e9))
+    return round(t_s * 1e9)
 
 
 def _col(v: Any) -> list[list[float]]:
@@ -135,6 +139,8 @@ def run(cfg: dict[str, Any]) -> dict[str, Any]:
         spice.addPlanetNames(["earth"])
         spice.UTCCalInit = cfg["spice"]["UTCCalInit"]
         spice.zeroBase = "earth"
+        # Basilisk's default frame for a planet is "IAU_" + its name; set it so the log says it
+        spice.planetFrames = list(cfg["spice"]["planetFrames"])
         sim.AddModelToTask("dynTask", spice, 200)
         earth.planetBodyInMsg.subscribeTo(spice.planetStateOutMsgs[0])
         planet_msg = spice.planetStateOutMsgs[0]
@@ -151,11 +157,11 @@ def run(cfg: dict[str, Any]) -> dict[str, Any]:
                 super().__init__()
                 self.planetOutMsg = messaging.SpicePlanetStateMsg()
 
-            def Reset(self, CurrentSimNanos: int) -> None:  # noqa: N802, N803
+            def Reset(self, CurrentSimNanos: int) -> None:
                 pass
 
-            def UpdateState(self, CurrentSimNanos: int) -> None:  # noqa: N802, N803
-                k = int(round(CurrentSimNanos / dt_ns))
+            def UpdateState(self, CurrentSimNanos: int) -> None:
+                k = round(CurrentSimNanos / dt_ns)
                 p = messaging.SpicePlanetStateMsgPayload()
                 p.PositionVector = [0.0, 0.0, 0.0]
                 p.VelocityVector = [0.0, 0.0, 0.0]
