@@ -176,3 +176,17 @@ def test_run_3b_fails_through_iau_earth_and_the_diagnostic_shows_why(adapter, gr
     assert dv["pos_ecef"][1] < 0.2  # 6.8 km -> the task-step-limited 0.14 m
     assert dv["pos_ecef"][1] < 1e-4 * v["pos_ecef"][1]
     assert "DIAGNOSTIC" in dlog.meta["peer"]["settings"]["earth_orientation"]
+
+
+def test_runner_failure_is_an_engine_failure(adapter):
+    """A Basilisk error in the runner process surfaces as DyncompRunError (exit 3) with the
+    tool's message, not as a half-written log."""
+    from dyncomp.federates import DyncompRunError
+
+    sc = load_scenario("RUN_8A")
+    cfg = adapter.configure(sc)
+    cfg.settings["integrator"] = "svIntegratorDoesNotExist"
+    with pytest.raises(DyncompRunError) as exc:
+        adapter.run(cfg, sc)
+    print(exc.value)
+    assert "svIntegratorDoesNotExist" in str(exc.value) and "exit 3" in str(exc.value)

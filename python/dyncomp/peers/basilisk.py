@@ -44,6 +44,7 @@ import numpy as np
 
 from dyncomp import DyncompInputError, __version__
 from dyncomp.catalogue import Scenario
+from dyncomp.federates import DyncompRunError
 from dyncomp.logio import FederateLog, read_log
 from dyncomp.peers.base import (
     Capabilities,
@@ -88,9 +89,10 @@ _REFUSED_MODELS = {
     "constant density, co-rotating wind) is not built in this adapter",
     "atmosphere_met2": "Basilisk has no MET atmosphere",
 }
-#: test cases whose pass criteria Basilisk can produce (TC1 constants, TC3 orbit with 8x8, TC8-10
-#: rotation); TC2 needs the IAU-76/80 P, N, R matrices, which Basilisk does not have
-_CRITERIA = frozenset({"tc01", "tc03", "tc08", "tc09", "tc10"})
+#: test cases whose pass criteria Basilisk can produce (TC1 constants, TC3 orbit with 8x8, TC6
+#: burns without drag, TC8-10 rotation); TC2 needs the IAU-76/80 P, N, R matrices and TC5 the MET
+#: density, which Basilisk does not have
+_CRITERIA = frozenset({"tc01", "tc03", "tc06", "tc08", "tc09", "tc10"})
 
 
 class BasiliskAdapter(PeerAdapter):
@@ -327,7 +329,7 @@ class BasiliskAdapter(PeerAdapter):
             wall = time.perf_counter() - t0
             if proc.returncode != 0:
                 tail = (proc.stderr or proc.stdout).strip().splitlines()[-15:]
-                raise PeerRunError(
+                raise DyncompRunError(
                     f"basilisk runner failed on {scenario.id} (exit {proc.returncode}):\n"
                     + "\n".join(tail)
                 )
@@ -431,10 +433,6 @@ def _unloggable_pass_criteria(scenario: Scenario, earth_frame: bool) -> list[str
         why = _NO_QUANTITY.get(q, "a quantity Basilisk does not log here")
         out.append(f"{c.id} ({q}): {why}")
     return out
-
-
-class PeerRunError(RuntimeError):
-    """The tool's process failed on a configuration it accepted (the CLI exits 3)."""
 
 
 def _base_meta(scenario: Scenario, cfg: dict) -> dict[str, Any]:
