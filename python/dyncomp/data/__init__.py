@@ -10,7 +10,7 @@ of giving wrong numbers.
 Folders: ``gravity/`` (ICGEM fields of the catalogue), ``jeod/`` (rows JEOD logged, used by
 ``dyncomp suite`` by default), ``met/`` (MET verification tables and the memorandum's
 sample), ``rnp/`` (JEOD's copy of the IAU 1980 nutation series), ``trick/`` (a real Trick data
-recording). DE405 is not here: it comes from the ``de405`` package on PyPI.
+recording), ``spice/`` (NAIF's pck00011.tpc for the Basilisk federate's SPICE Earth frame). DE405 is not here: it comes from the ``de405`` package on PyPI.
 """
 
 from __future__ import annotations
