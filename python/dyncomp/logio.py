@@ -134,7 +134,8 @@ REQUIRED_META = (
     "euler_sequences",
     "constants",
 )
-OPTIONAL_META = ("scenario_sha256", "constants_end", "import", "notes", "run_stats")
+#: ``peer``: a peer adapter's tool, version, settings and substitutions (dyncomp.peers.base)
+OPTIONAL_META = ("scenario_sha256", "constants_end", "import", "notes", "run_stats", "peer")
 CONSTANT_KEYS = (
     "mu_earth_m3ps2",
     "r_eq_earth_m",
@@ -161,6 +162,7 @@ _META_TYPES: dict[str, type | tuple[type, ...]] = {
     "import": dict,
     "notes": str,
     "run_stats": dict,
+    "peer": dict,
 }
 _EPOCH_RE = re.compile(r"^\d{4}-\d{2}-\d{2}T\d{2}:\d{2}:\d{2}(\.\d+)?Z$")
 
