@@ -78,7 +78,7 @@ def _eop_loader(conventions: Any, mjd0: int, dut1_s: float) -> Any:
     @JImplements("org.orekit.frames.EopHistoryLoader")
     class ConstantEop:
         @JOverride
-        def fillHistory(self, converter, history):  # noqa: N802 (Java name)
+        def fillHistory(self, converter, history):
             for mjd in range(mjd0 - 10, mjd0 + 12):
                 date = AbsoluteDate(DateComponents(DateComponents.MODIFIED_JULIAN_EPOCH, mjd), utc)
                 history.add(
@@ -158,7 +158,7 @@ def run(cfg: dict[str, Any], repeat: int = 1) -> tuple[dict[str, np.ndarray], di
         conv = getattr(IERSConventions, s["iers_conventions"])
         simple_eop = bool(s["simple_eop"])
         FramesFactory.clearEOPHistoryLoaders()
-        mjd0 = int(math.floor(epoch.getComponents(utc).getDate().getMJD()))
+        mjd0 = int(epoch.getComponents(utc).getDate().getMJD())
         FramesFactory.addEOPHistoryLoader(conv, _eop_loader(conv, mjd0, dut1))
         gcrf = FramesFactory.getGCRF()
         mod = FramesFactory.getMOD(conv)
@@ -214,9 +214,7 @@ def run(cfg: dict[str, Any], repeat: int = 1) -> tuple[dict[str, np.ndarray], di
             prop = NumericalPropagator(integ)
             prop.setOrbitType(OrbitType.CARTESIAN)
             r0, v0 = cfg["r0_j2000_m"], cfg["v0_j2000_mps"]
-            orbit = CartesianOrbit(
-                PVCoordinates(Vector3D(*r0), Vector3D(*v0)), gcrf, epoch, mu
-            )
+            orbit = CartesianOrbit(PVCoordinates(Vector3D(*r0), Vector3D(*v0)), gcrf, epoch, mu)
             prop.setInitialState(SpacecraftState(orbit, float(cfg["mass_kg"])))
             prop.setMu(mu)
             for f in forces:
@@ -335,10 +333,11 @@ def run(cfg: dict[str, Any], repeat: int = 1) -> tuple[dict[str, np.ndarray], di
                 c[f"mu_{name}_m3ps2"] = float(f.getParametersDrivers().get(0).getValue())
             return c
 
-        package = AbsoluteDate.class_.getPackage()
+        from dyncomp.peers.orekit import _orekit_jar_version
+
         observed: dict[str, Any] = {
-            "orekit_implementation_version": str(package.getImplementationVersion()),
-            "orekit_jpype_module": str(Path(orekit_jpype.__file__).parent.name),
+            "orekit_jar_version": _orekit_jar_version(),
+            "orekit_jpype_module": str(Path(orekit_jpype.__file__).parent),
             "orekit_tai_minus_utc_at_epoch_s": orekit_tai_minus_utc,
             "ut1_minus_utc_against_orekit_utc_s": dut1,
             "ut1_minus_tai_in_orekit_s": check_ut1_tai,
