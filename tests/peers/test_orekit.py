@@ -166,3 +166,17 @@ def test_translational_scenarios_pass(sid, bound_m):
     assert r["pos_j2000"].value_si < bound_m  # PEERS.md: 7.8e-5 m (RUN_3B), 5.0e-5 m (RUN_7A)
     if sid == "RUN_7A":
         assert "DE440" in log.meta["peer"]["substitutions"][0]["used"]
+
+
+def test_run3b_difference_is_mostly_the_equation_of_the_equinoxes():
+    """The same experiment on RUN_3B (the field rotates with GTOD): with the catalogue's
+    classical GAST the J2000 difference drops well below the as-is 7.8e-5 m and the planet-fixed
+    one from 3.8 cm to below a millimetre."""
+    _, as_is = _results(_reference("RUN_3B"), _orekit("RUN_3B"))
+    _, diag = _results(_reference("RUN_3B"), _orekit("RUN_3B", "classical"))
+    a, b = as_is["pos_j2000"].value_si, diag["pos_j2000"].value_si
+    print(
+        f"RUN_3B pos_j2000 {a:.3e} -> {b:.3e} m, pos_ecef {as_is['pos_ecef'].value_si:.3e} -> "
+        f"{diag['pos_ecef'].value_si:.3e} m with the classical equation of the equinoxes"
+    )
+    assert b < a / 3 and diag["pos_ecef"].value_si < 1e-3

@@ -22,10 +22,12 @@ Set-up (every choice is a setting recorded by the adapter; see docs/peers/orekit
 * DormandPrince853 (or fixed-step classical RK4), Cartesian state in GCRF; the log grid is
   sampled from the integrator's dense output (an Orekit ephemeris).
 
-The one diagnostic (``diagnostic_eqeq``, off by default, recorded in the log) changes how the
-*logged* Earth rotation R is formed, to show where Orekit's IERS 1996 Greenwich apparent
-sidereal time differs from the classical one the catalogue states; it never touches the
-propagation.
+The one diagnostic (``diagnostic_eqeq``, off by default, recorded in the log) turns Orekit's
+GTOD about its z axis to remove IERS 1996's complementary terms of the equation of the
+equinoxes (or to use the classical GMST + dpsi cos(true obliquity)): row by row in the logged
+R, and by the epoch's value (constant; it drifts ~5e-12 rad in 8 h) in the frame the gravity
+field is attached to. It shows where Orekit's Greenwich apparent sidereal time differs from
+the one the catalogue states.
 """
 
 from __future__ import annotations
@@ -168,6 +170,44 @@ def run(cfg: dict[str, Any], repeat: int = 1) -> tuple[dict[str, np.ndarray], di
         check_ut1_tai = ut1.offsetFromTAI(epoch).toDouble()
         mod_parent = mod.getParent().getName()
 
+        diag = s.get("diagnostic_eqeq", "none")
+        ts = DataContext.getDefault().getTimeScales()
+        nutation = conv.getNutationFunction(ts)
+        obliquity = conv.getMeanObliquityFunction(ts)
+        gmst_f = conv.getGMSTFunction(ut1, ts)
+        eop = FramesFactory.getEOPHistory(conv, simple_eop)
+        gast_f = conv.getGASTFunction(ut1, eop, ts)
+        arguments = conv.getNutationArguments(ut1, ts)
+
+        def earth_angles(date: Any) -> dict[str, float]:
+            """Orekit's IAU-1980 nutation, mean obliquity, GMST and GAST, IERS 1996's
+            complementary terms, and the rotation (rad, about z) the diagnostic adds to R."""
+            dpsi, deps = (float(x) for x in list(nutation.value(date))[:2])
+            a = {"dpsi": dpsi, "deps": deps, "eps_mean": float(obliquity.value(date))}
+            a["gmst"], a["gast"] = float(gmst_f.value(date)), float(gast_f.value(date))
+            om = float(arguments.evaluateAll(date).getOmega())
+            a["ct"] = (0.00264 * math.sin(om) + 0.000063 * math.sin(2.0 * om)) * _AS
+            if diag == "drop_complementary_terms":
+                a["delta"] = -a["ct"]
+            elif diag == "classical":
+                a["delta"] = a["gmst"] + dpsi * math.cos(a["eps_mean"] + deps) - a["gast"]
+            else:
+                a["delta"] = 0.0
+            return a
+
+        # the frame the field is attached to: GTOD, or under the diagnostic GTOD turned by the
+        # diagnostic's rotation at the epoch (it varies by ~5e-12 rad over 8 h)
+        field_frame = gtod
+        delta0 = earth_angles(epoch)["delta"]
+        if diag != "none":
+            from org.hipparchus.geometry.euclidean.threed import Rotation, RotationConvention
+            from org.orekit.frames import Frame, Transform
+
+            turn = Rotation(Vector3D.PLUS_K, delta0, RotationConvention.FRAME_TRANSFORM)
+            field_frame = Frame(
+                gtod, Transform(AbsoluteDate.ARBITRARY_EPOCH, turn), f"GTOD-diagnostic-{diag}"
+            )
+
         mu = float(s["mu_earth_m3ps2"])
         provider = None
         forces: list[Any] = []
@@ -180,7 +220,7 @@ def run(cfg: dict[str, Any], repeat: int = 1) -> tuple[dict[str, np.ndarray], di
                 int(s["gravity_degree"]), int(s["gravity_order"])
             )
             mu = provider.getMu()
-            forces.append(HolmesFeatherstoneAttractionModel(gtod, provider))
+            forces.append(HolmesFeatherstoneAttractionModel(field_frame, provider))
         bodies = {}
         for name in ("sun", "moon"):
             want = s.get(f"mu_{name}_m3ps2_set")
@@ -237,14 +277,6 @@ def run(cfg: dict[str, Any], repeat: int = 1) -> tuple[dict[str, np.ndarray], di
         n = round(t_end / dt_log)
         t = np.arange(n + 1) * dt_log
         ell = OneAxisEllipsoid(float(cfg["r_eq_m"]), 1.0 / float(cfg["flattening_inv"]), gtod)
-        diag = s.get("diagnostic_eqeq", "none")
-        ts = DataContext.getDefault().getTimeScales()
-        nutation = conv.getNutationFunction(ts)
-        obliquity = conv.getMeanObliquityFunction(ts)
-        gmst_f = conv.getGMSTFunction(ut1, ts)
-        eop = FramesFactory.getEOPHistory(conv, simple_eop)
-        gast_f = conv.getGASTFunction(ut1, eop, ts)
-        arguments = conv.getNutationArguments(ut1, ts)
         newton = NewtonianAttraction(mu)
         cols: dict[str, list] = {}
 
@@ -263,19 +295,14 @@ def run(cfg: dict[str, Any], repeat: int = 1) -> tuple[dict[str, np.ndarray], di
             P = _matrix(gcrf.getTransformTo(mod, date))
             N = _matrix(mod.getTransformTo(tod, date))
             R = _matrix(tod.getTransformTo(gtod, date))
-            dpsi, deps = (float(x) for x in list(nutation.value(date))[:2])
-            eps_mean = float(obliquity.value(date))
-            gmst = float(gmst_f.value(date))
-            gast = float(gast_f.value(date))
-            omega = float(arguments.evaluateAll(date).getOmega())
-            complementary = (0.00264 * math.sin(omega) + 0.000063 * math.sin(2.0 * omega)) * _AS
-            if diag == "drop_complementary_terms":
-                R = _r3(-complementary) @ R  # R3(GAST - ct) = R3(-ct) R3(GAST)
-                gast -= complementary
-            elif diag == "classical":
-                classical = gmst + dpsi * math.cos(eps_mean + deps)
-                R = _r3(classical - gast) @ R
-                gast = classical
+            ang = earth_angles(date)
+            dpsi, deps, gmst = ang["dpsi"], ang["deps"], ang["gmst"]
+            gast = ang["gast"] + ang["delta"]
+            R = _r3(ang["delta"]) @ R  # R3(GAST + delta) = R3(delta) R3(GAST)
+            if tk == 0.0:  # the field's frame and the logged R agree at the epoch
+                field_vs_logged_r0 = float(
+                    np.abs(_matrix(tod.getTransformTo(field_frame, date)) - R).max()
+                )
             T = R @ N @ P
             for stem, m in (("P", P), ("N", N), ("R", R), ("T_j2000_to_ecef", T)):
                 for i in range(3):
@@ -345,6 +372,9 @@ def run(cfg: dict[str, Any], repeat: int = 1) -> tuple[dict[str, np.ndarray], di
             "integrator": integ_name,
             "third_body_parameter_drivers": {k: str(b[2]) for k, b in bodies.items()},
         }
+        if diag != "none":
+            observed["diagnostic_field_frame_rotation_rad"] = delta0
+            observed["diagnostic_field_frame_vs_logged_R_at_t0"] = field_vs_logged_r0
         if provider is not None:
             observed["gravity_field_tide_system"] = str(provider.getTideSystem())
             observed["gravity_field_mu_ae"] = [float(provider.getMu()), float(provider.getAe())]

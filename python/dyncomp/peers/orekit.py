@@ -96,9 +96,11 @@ class OrekitAdapter(PeerAdapter):
     ``integrator``: ``"dop853"`` (default, adaptive Dormand-Prince 8(5,3) with the reference's
     tolerances) or ``"rk4"`` (classical fixed-step Runge-Kutta, ``rk4_step_s``).
     ``diagnostic_eqeq``: off (``"none"``) by default; ``"drop_complementary_terms"`` subtracts
-    IERS 1996's complementary terms of the equation of the equinoxes from the *logged* R, and
-    ``"classical"`` logs R3(GMST + dpsi cos(true obliquity)) — experiments that show the cause
-    of the TC2 difference; the choice is recorded in the log and the federate name says so.
+    IERS 1996's complementary terms of the equation of the equinoxes, ``"classical"`` uses
+    GMST + dpsi cos(true obliquity) as the catalogue states — in the logged R (row by row) and
+    in the frame the gravity field turns with (GTOD turned by the epoch's value). Experiments
+    that show the cause of the TC2 difference, not federate runs: the choice is recorded in the
+    log and the federate name says so.
     ``repeat``: propagate this many times in the one JVM (timing, best of N).
     """
 
@@ -284,7 +286,8 @@ class OrekitAdapter(PeerAdapter):
         if self.diagnostic_eqeq != "none":
             cfg.notes.append(
                 f"DIAGNOSTIC diagnostic_eqeq={self.diagnostic_eqeq}: the logged R (and T, "
-                "r_ecef, gast) are not Orekit's; an experiment, not a federate run"
+                "r_ecef, gast) and the gravity field's frame are not Orekit's GTOD; an "
+                "experiment, not a federate run"
             )
         if s["rotation"]:
             cfg.notes.append(
