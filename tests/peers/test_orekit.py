@@ -133,9 +133,9 @@ def test_run2_fails_tc2_through_the_iers1996_equation_of_the_equinoxes():
     )
     assert r["pos_j2000"].status == PASS and r["sma"].status == PASS
     assert rnp.status == FAIL and ecef.status == FAIL
-    assert 5.6e-9 < rnp.details["max_R"] < 5.8e-9  # PEERS.md: 5.7e-9, R only
+    assert 5.6e-9 < rnp.details["max_R"] < 5.8e-9  # issue 11 (by hand): 5.7e-9, R only
     assert rnp.details["max_P"] < 1e-10 and rnp.details["max_N"] < 1e-10
-    assert 0.037 < ecef.value_si < 0.039  # PEERS.md: 3.8 cm
+    assert 0.037 < ecef.value_si < 0.039  # issue 11 (by hand): 3.8 cm
 
 
 @pytest.mark.parametrize(
@@ -163,7 +163,8 @@ def test_translational_scenarios_pass(sid, bound_m):
     res, r = _results(_reference(sid), log)
     print(f"{sid}: pos_j2000 {r['pos_j2000'].value_si:.3e} m; {res.summary_line()}")
     assert res.complete and not res.failed
-    assert r["pos_j2000"].value_si < bound_m  # PEERS.md: 7.8e-5 m (RUN_3B), 5.0e-5 m (RUN_7A)
+    # issue 11 (by hand): 7.8e-5 m (RUN_3B), 5.0e-5 m (RUN_7A)
+    assert r["pos_j2000"].value_si < bound_m
     if sid == "RUN_7A":
         assert "DE440" in log.meta["peer"]["substitutions"][0]["used"]
 
