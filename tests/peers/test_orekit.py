@@ -12,18 +12,13 @@ from functools import cache
 import numpy as np
 import pytest
 
-from dyncomp.catalogue import datapath, load_scenario
+from dyncomp.catalogue import load_scenario
 from dyncomp.compare import FAIL, PASS, compare_logs
 from dyncomp.federates import run_analytic, run_reference
 from dyncomp.peers.base import PeerUnavailable, ScenarioRefused
 from dyncomp.peers.orekit import OrekitAdapter
 
 pytestmark = pytest.mark.peers
-
-
-@pytest.fixture(scope="module", autouse=True)
-def _gravity_fields(data):
-    datapath.register_data_dir(data / "gravity")
 
 
 def _adapter(**kw) -> OrekitAdapter:
@@ -165,8 +160,9 @@ def test_translational_scenarios_pass(sid, bound_m):
     assert res.complete and not res.failed
     # issue 11 (by hand): 7.8e-5 m (RUN_3B), 5.0e-5 m (RUN_7A)
     assert r["pos_j2000"].value_si < bound_m
-    if sid == "RUN_7A":
+    if sid == "RUN_7A":  # the substitution is stated in the log and on the verdict
         assert "DE440" in log.meta["peer"]["substitutions"][0]["used"]
+        assert any("DEVIATION" in n and "DE440" in n for n in res.notes), res.notes
 
 
 def test_run3b_difference_is_mostly_the_equation_of_the_equinoxes():
