@@ -134,6 +134,7 @@ REQUIRED_META = (
     "euler_sequences",
     "constants",
 )
+#: ``peer``: a peer adapter's tool, version, settings and substitutions (dyncomp.peers.base)
 OPTIONAL_META = ("scenario_sha256", "constants_end", "import", "notes", "run_stats", "peer")
 CONSTANT_KEYS = (
     "mu_earth_m3ps2",
