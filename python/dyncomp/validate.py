@@ -48,6 +48,10 @@ GRID_TOL_S = 1e-9
 NORM_TOL = 1e-9
 ANGLE_TOL_RAD = 1e-9
 RNP_TOL = 1e-12
+#: a t = 0 Earth-orientation difference up to this is a model-level difference (another IAU
+#: 1976/1980 implementation: Orekit's P and N differ from pyerfa's by ~2e-11), reported as INFO;
+#: a set-up error (frame bias, EqEq terms, a UT1 or TAI offset) is far larger
+RNP_SETUP_TOL = 1e-10
 POS_TOL_M = 1e-6
 ECEF_TOL_M = 1e-5
 SUN_TOL_M = 1.0
@@ -298,6 +302,18 @@ def _identify_earth_rotation(D: np.ndarray, log: FederateLog, sc: Scenario, k: i
     return None
 
 
+def _rnp_t0(rep: ValidationReport, name: str, e: float, trap: str | None) -> None:
+    msg = f"max element difference {e:.3g} at t = 0"
+    if RNP_TOL < e <= RNP_SETUP_TOL:
+        rep.info(
+            name,
+            msg + f" (above {RNP_TOL:g} but within {RNP_SETUP_TOL:g}: a model-level "
+            "difference, not a set-up error; the criterion is 1e-9)",
+        )
+    else:
+        rep.add(name, e <= RNP_TOL, msg, trap)
+
+
 def _check_t0(rep: ValidationReport, log: FederateLog, ref: FederateLog, sc: Scenario) -> None:
     k = _t0_row(log)
     if k is None:
@@ -334,9 +350,7 @@ def _check_t0(rep: ValidationReport, log: FederateLog, ref: FederateLog, sc: Sce
                 trap = "rnp_transposed"
             if trap is None and np.max(np.abs(Te[k] - Tr[0] @ _frame_bias_matrix().T)) < 1e-12:
                 trap = "frame_bias"
-        rep.add(
-            "t0.T_j2000_to_ecef", e <= RNP_TOL, f"max element difference {e:.3g} at t = 0", trap
-        )
+        _rnp_t0(rep, "t0.T_j2000_to_ecef", e, trap)
     for stem in ("P", "N", "R"):
         M, Mr = _get_m(log, stem), _get_m(ref, stem)
         if M is None:
@@ -350,7 +364,7 @@ def _check_t0(rep: ValidationReport, log: FederateLog, ref: FederateLog, sc: Sce
                 trap = _identify_earth_rotation(M[k] @ Mr[0].T, log, sc, k)
             elif stem == "P" and np.max(np.abs(M[k] - Mr[0] @ _frame_bias_matrix().T)) < 1e-12:
                 trap = "frame_bias"
-        rep.add(f"t0.{stem}", e <= RNP_TOL, f"max element difference {e:.3g} at t = 0", trap)
+        _rnp_t0(rep, f"t0.{stem}", e, trap)
     re, rre = _get_v(log, ECEF), _get_v(ref, ECEF)
     if re is not None:
         e = float(np.linalg.norm(re[k] - rre[0]))
