@@ -1,0 +1,292 @@
+"""The seeded-fault corpus of `dyncomp explain` (docs/diagnosis.md): each case injects one
+known defect into a reference log (the injections of dyncomp.conventions) or reruns the
+reference with one setting changed, and checks that the diagnosis ranks the right kind first
+with its estimate within 10 % of the injected value. The hit rate and every case's estimate
+against the injected value are printed."""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+from collections.abc import Callable
+from functools import cache
+
+import numpy as np
+
+from dyncomp import conventions as cv
+from dyncomp.catalogue import load_scenario
+from dyncomp.compare.rotations import passive_rot
+from dyncomp.diagnose import KINDS, explain
+from dyncomp.diagnose.common import W_BODY, attitude_T
+from dyncomp.logio import FederateLog
+
+GMST = cv.GMST_RATE_RADPS
+MU_GGM05C, MU_GEMT1 = 3.986004415e14, 3.98600436e14
+
+
+@cache
+def ref(sid: str) -> FederateLog:
+    from dyncomp.federates import run_reference
+
+    return run_reference(load_scenario(sid), "reference")
+
+
+def rerun(sid: str, change: Callable[[dict], None], note: str) -> FederateLog:
+    from dyncomp import _core
+
+    cfg = load_scenario(sid).to_engine_config("reference")
+    change(cfg)
+    out = _core.run_scenario(json.dumps(cfg))
+    meta = copy.deepcopy(ref(sid).meta)
+    meta["injected_faults"] = [note]
+    return FederateLog(
+        columns={k: np.asarray(v, float) for k, v in out["columns"].items()}, meta=meta
+    )
+
+
+def inject(sid: str, trap: str, **kw) -> FederateLog:
+    return cv.TRAPS_BY_ID[trap].inject(ref(sid), load_scenario(sid), **kw)
+
+
+def time_shift(sid: str, dt: float) -> FederateLog:
+    """Ephemeris rows of A(t + dt) tagged t (r, v only; Taylor to third order)."""
+    a = ref(sid)
+    mu = a.meta["constants"]["mu_earth_m3ps2"]
+    r = np.column_stack([a.columns[c] for c in cv.POS])
+    v = np.column_stack([a.columns[f"v_j2000_{x}_mps"] for x in "xyz"])
+    rn = np.linalg.norm(r, axis=1)[:, None]
+    acc = np.column_stack([a.columns[f"a_j2000_{x}_mps2"] for x in "xyz"])
+    jerk = -mu / rn**3 * (v - 3 * np.sum(r * v, 1)[:, None] * r / rn**2)
+    r2 = r + v * dt + acc * dt**2 / 2 + jerk * dt**3 / 6
+    v2 = v + acc * dt + jerk * dt**2 / 2
+    cols = {"t_s": a.t.copy()}
+    for k, x in enumerate("xyz"):
+        cols[f"r_j2000_{x}_m"], cols[f"v_j2000_{x}_mps"] = r2[:, k], v2[:, k]
+    return FederateLog(columns=cols, meta=copy.deepcopy(a.meta))
+
+
+def gmst_rate(sid: str, rate: float) -> FederateLog:
+    a = ref(sid)
+    return cv._earth_spin(a, rate * a.t, f"Earth rotation rate off by {rate:g} rad/s")
+
+
+def rate_in_j2000(sid: str) -> FederateLog:
+    a = ref(sid)
+    T = attitude_T(a)
+    w = np.column_stack([a.columns[c] for c in W_BODY])
+    cols = dict(a.columns)
+    wj = np.einsum("nji,nj->ni", T, w)
+    for k, c in enumerate(W_BODY):
+        cols[c] = wj[:, k]
+    return FederateLog(columns=cols, meta=a.meta)
+
+
+def _v_intrack(cfg: dict, dv: float) -> None:
+    v = np.array(cfg["initial_state"]["v_j2000_mps"])
+    cfg["initial_state"]["v_j2000_mps"] = (v + dv * v / np.linalg.norm(v)).tolist()
+
+
+def _r_radial(cfg: dict, dr: float) -> None:
+    r = np.array(cfg["initial_state"]["r_j2000_m"])
+    cfg["initial_state"]["r_j2000_m"] = (r + dr * r / np.linalg.norm(r)).tolist()
+
+
+def _set(path: tuple, f) -> Callable[[dict], None]:
+    def g(cfg):
+        d = cfg
+        for k in path[:-1]:
+            d = d[k]
+        d[path[-1]] = f(d[path[-1]])
+
+    return g
+
+
+def _bias_angle() -> float:
+    from dyncomp.diagnose.common import rotvec
+
+    return float(np.linalg.norm(rotvec(cv._frame_bias_matrix()[None])[0]))
+
+
+def _eqeq0() -> float:
+    return float(cv.iers1996_eqeq_change(ref("RUN_2"), load_scenario("RUN_2"))[0])
+
+
+#: id -> (builder, expected kind, injected value: number, string or None)
+CORPUS: dict[str, tuple[Callable[[], FederateLog], str, object]] = {
+    "time_shift_+0.5s": (lambda: time_shift("RUN_2", 0.5), "time_tag_offset", 0.5),
+    "time_shift_-2s_8x8": (lambda: time_shift("RUN_3B", -2.0), "time_tag_offset", -2.0),
+    "mu_gemt1": (
+        lambda: rerun("RUN_2", _set(("gravity", "mu_earth_m3ps2"), lambda m: MU_GEMT1), "mu"),
+        "mu_difference",
+        MU_GEMT1 - MU_GGM05C,
+    ),
+    "quaternion_conjugate": (
+        lambda: inject("RUN_8A", "quaternion_conjugate"),
+        "quaternion_conjugate",
+        None,
+    ),
+    "quaternion_scalar_last": (
+        lambda: inject("RUN_8A", "quaternion_scalar_last"),
+        "quaternion_scalar_last",
+        None,
+    ),
+    "attitude_matrix_transposed": (
+        lambda: inject("RUN_8A", "attitude_matrix_transposed"),
+        "attitude_matrix_transposed",
+        None,
+    ),
+    "rnp_transposed": (lambda: inject("RUN_2", "rnp_transposed"), "rnp_transposed", None),
+    "km": (lambda: inject("RUN_2", "km"), "km_vs_m", 1000.0),
+    "euler_sequence": (
+        lambda: inject("RUN_8A", "euler_sequence"),
+        "euler_sequence",
+        "yaw_pitch_roll",
+    ),
+    "degrees": (lambda: inject("RUN_8A", "degrees"), "degrees_vs_radians", 180 / math.pi),
+    "eqeq_iers1996": (lambda: inject("RUN_2", "eqeq_iers1996"), "eqeq_iers1996", _eqeq0),
+    "frame_bias": (lambda: inject("RUN_2", "frame_bias"), "frame_bias", _bias_angle),
+    "ut1_+0.1s": (
+        lambda: rerun("RUN_2", _set(("time", "ut1_minus_tai_s"), lambda x: x + 0.1), "dUT1"),
+        "ut1_offset",
+        0.1,
+    ),
+    "ut1_not_reexpressed": (
+        lambda: cv.rerun_ut1_not_reexpressed(load_scenario("RUN_2"))[1],
+        "ut1_offset",
+        -1.0,
+    ),
+    "tai_utc_33": (lambda: cv.rerun_tai_utc_33(load_scenario("RUN_4"))[1], "tai_utc_offset", 1.0),
+    "v0_+1mm/s_intrack": (
+        lambda: rerun("RUN_2", lambda c: _v_intrack(c, 1e-3), "dv0"),
+        "initial_state_error",
+        1e-3,
+    ),
+    "r0_+10m_radial_8x8": (
+        lambda: rerun("RUN_3B", lambda c: _r_radial(c, 10.0), "dr0"),
+        "initial_state_error",
+        10.0,
+    ),
+    "cd_x2_const_density": (
+        lambda: rerun("RUN_6A", _set(("drag", "cd"), lambda x: 2 * x), "Cd x2"),
+        "drag_scale",
+        2.0,
+    ),
+    "cd_x0.5_met": (
+        lambda: rerun("RUN_6B", _set(("drag", "cd"), lambda x: 0.5 * x), "Cd x0.5"),
+        "drag_scale",
+        0.5,
+    ),
+    "burn_1s_late": (
+        lambda: cv.rerun_switch_late(load_scenario("RUN_6C"), 1.0)[1],
+        "switch_time_offset",
+        1.0,
+    ),
+    "burn_1s_early_departure": (
+        lambda: cv.rerun_switch_late(load_scenario("RUN_6D"), -1.0)[1],
+        "switch_time_offset",
+        -1.0,
+    ),
+    "torque_1s_late": (
+        lambda: cv.rerun_switch_late(load_scenario("RUN_9A"), 1.0)[1],
+        "switch_time_offset",
+        1.0,
+    ),
+    "no_third_body": (
+        lambda: rerun(
+            "RUN_4",
+            lambda c: [c["gravity"][b].update(enabled=False) for b in ("sun", "moon")],
+            "3b",
+        ),
+        "third_body",
+        0.0,
+    ),
+    "gmst_rate_1e-12": (lambda: gmst_rate("RUN_2", 1e-12), "gmst_rate", 1e-12),
+    "body_rate_j2000_axes": (lambda: rate_in_j2000("RUN_8B"), "body_rate_frame", None),
+}
+
+SCENARIO = {
+    "time_shift_-2s_8x8": "RUN_3B",
+    "r0_+10m_radial_8x8": "RUN_3B",
+    "tai_utc_33": "RUN_4",
+    "no_third_body": "RUN_4",
+    "cd_x2_const_density": "RUN_6A",
+    "cd_x0.5_met": "RUN_6B",
+    "burn_1s_late": "RUN_6C",
+    "burn_1s_early_departure": "RUN_6D",
+    "torque_1s_late": "RUN_9A",
+    "body_rate_j2000_axes": "RUN_8B",
+}
+
+
+def _scenario(case: str) -> str:
+    if case in SCENARIO:
+        return SCENARIO[case]
+    return (
+        "RUN_8A"
+        if CORPUS[case][1]
+        in (
+            "quaternion_conjugate",
+            "quaternion_scalar_last",
+            "attitude_matrix_transposed",
+            "euler_sequence",
+            "degrees_vs_radians",
+        )
+        else "RUN_2"
+    )
+
+
+def _hit(case: str) -> tuple[bool, bool, str]:
+    build, kind, want = CORPUS[case]
+    want = want() if callable(want) else want
+    e = explain(ref(_scenario(case)), build())
+    top = e.causes[0] if e.causes else None
+    kind_ok = top is not None and top.kind == kind
+    if want is None or top is None:
+        est_ok = kind_ok
+    elif isinstance(want, str):
+        est_ok = top.estimate == want
+    elif want == 0.0:
+        est_ok = isinstance(top.estimate, float) and abs(top.estimate) < 0.1
+    else:
+        est_ok = isinstance(top.estimate, float) and abs(top.estimate / want - 1) <= 0.10
+    got = "-" if top is None else f"{top.kind} {top.estimate!r} {top.unit} (score {top.score:.3g})"
+    return kind_ok, kind_ok and est_ok, f"{case:<28} want {kind} {want!r}; got {got}"
+
+
+def test_corpus_hit_rate() -> None:
+    assert len(CORPUS) >= 20
+    rows = [_hit(c) for c in CORPUS]
+    for _, _, line in rows:
+        print(line)
+    kind_rate = sum(k for k, _, _ in rows) / len(rows)
+    est_rate = sum(e for _, e, _ in rows) / len(rows)
+    print(
+        f"hit rate: kind first {kind_rate:.0%}, kind first and estimate within 10 % {est_rate:.0%}"
+        f" of {len(rows)} seeded faults"
+    )
+    assert est_rate >= 0.9
+
+
+def test_kinds_are_documented() -> None:
+    from pathlib import Path
+
+    doc = (Path(__file__).parents[1] / "docs" / "diagnosis.md").read_text()
+    missing = [k for k in KINDS if f"`{k}`" not in doc]
+    assert not missing, f"kinds not in docs/diagnosis.md: {missing}"
+
+
+def test_no_difference() -> None:
+    e = explain(ref("RUN_2"), ref("RUN_2"))
+    print(e.status, e.difference)
+    assert e.status == "NO_DIFFERENCE" and e.exit_code() == 0 and not e.causes
+
+
+def test_rotvec_matches_passive_rotation() -> None:
+    from dyncomp.diagnose.common import rot_from_vec, rotvec
+
+    th = np.array([[0.0, 0.0, 0.3], [1e-7, -2e-7, 3e-8], [0.5, -1.0, 2.0]])
+    assert np.allclose(rotvec(passive_rot(2, [0.3]))[0], [0, 0, 0.3], atol=1e-15)
+    err = float(np.max(np.abs(rotvec(rot_from_vec(th)) - th)))
+    print(f"rotvec(rot_from_vec(θ)) − θ: {err:.3g} rad")
+    assert err < 1e-14
