@@ -13,6 +13,7 @@ from collections.abc import Callable
 from functools import cache
 
 import numpy as np
+import pytest
 
 from dyncomp import conventions as cv
 from dyncomp.catalogue import load_scenario
@@ -290,3 +291,96 @@ def test_rotvec_matches_passive_rotation() -> None:
     err = float(np.max(np.abs(rotvec(rot_from_vec(th)) - th)))
     print(f"rotvec(rot_from_vec(θ)) − θ: {err:.3g} rad")
     assert err < 1e-14
+
+
+def test_earth_frame_tilt_and_spin() -> None:
+    """Basilisk's SPICE IAU_EARTH case: a constant Earth-fixed rotation, tilt 8.4″ and spin
+    −207″ (as measured with Basilisk), injected into T, R and r_ecef."""
+    from dyncomp.diagnose.common import rot_from_vec
+
+    a = ref("RUN_2")
+    arc = math.pi / 648000
+    th = np.array([8.4 * arc, 0.0, -207 * arc])
+    M = rot_from_vec(th[None])[0]
+    cols = dict(a.columns)
+    for stem in ("R", "T_j2000_to_ecef"):
+        m = cv._get_m(a, stem)
+        cv._set_m(cols, stem, M @ m)
+    re = cv._get_v(a, cv.ECEF)
+    cv._set_v(cols, cv.ECEF, re @ M.T)
+    e = explain(a, FederateLog(columns=cols, meta=a.meta))
+    top = e.causes[0]
+    d = top.details
+    print(
+        f"{top.kind}: tilt {d['tilt_rad'] / arc:.4g}″ (8.4), spin {d['spin_rad'] / arc:.4g}″ (−207)"
+    )
+    assert top.kind == "earth_frame_rotation" and top.explains
+    assert abs(d["tilt_rad"] / arc - 8.4) < 0.01 and abs(d["spin_rad"] / arc + 207) < 0.1
+
+
+@pytest.mark.parametrize(
+    ("case", "change"),
+    [
+        ("cd_x2_const_density", "cd_x2"),
+        ("burn_1s_late", "windows_+1s"),
+        ("no_third_body", "no_third_body"),
+        ("tai_utc_33", "tai_utc_+1s"),
+        ("eqeq_iers1996", "eqeq_iers1996"),
+    ],
+)
+def test_attribution_by_reruns(case: str, change: str) -> None:
+    from dyncomp.diagnose.attribution import attribute
+
+    sid = _scenario(case)
+    rows = attribute(CORPUS[case][0](), sid, ref=ref(sid))
+    for r in rows[:3]:
+        print(f"{case}: {r['change']} leaves {r['score']:.3g} (before {r['score_before']:.3g})")
+    assert rows[0]["change"] == change and rows[0]["explains"]
+
+
+def test_attribution_field_gemt1() -> None:
+    """A peer run with GEM-T1's μ and field in the 8×8 case: the field change reproduces it."""
+    from dyncomp.diagnose.attribution import CHANGES_BY_ID, attribute
+    from dyncomp.diagnose.attribution import rerun as rerun_change
+
+    sc = load_scenario("RUN_3B")
+    b = rerun_change(sc, CHANGES_BY_ID["field_gemt1"], ref("RUN_3B"))
+    rows = attribute(b, sc, ref=ref("RUN_3B"))
+    print([(r["change"], f"{r['score']:.3g}") for r in rows[:3]])
+    assert rows[0]["change"] == "field_gemt1" and rows[0]["score"] < 1e-6
+
+
+def test_cli_explain(tmp_path, capsys) -> None:
+    from dyncomp.cli import main
+    from dyncomp.logio import write_log
+
+    def write(log: FederateLog, path) -> None:
+        meta = {k: v for k, v in log.meta.items() if k != "injected_faults"}
+        write_log(FederateLog(columns=log.columns, meta=meta), path)
+
+    pa, pb = tmp_path / "a.parquet", tmp_path / "b.parquet"
+    write(ref("RUN_2"), pa)
+    write(inject("RUN_2", "eqeq_iers1996"), pb)
+    assert main(["explain", str(pa), str(pb), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    print(doc["status"], doc["causes"][0]["kind"], doc["causes"][0]["estimate"])
+    assert doc["status"] == "EXPLAINED" and doc["causes"][0]["kind"] == "eqeq_iers1996"
+    assert main(["explain", str(pa), str(tmp_path / "missing.parquet")]) == 2
+    # an unexplained difference: two superposed faults (EqEq terms and a frame bias)
+    wild = cv.TRAPS_BY_ID["frame_bias"].inject(
+        inject("RUN_2", "eqeq_iers1996"), load_scenario("RUN_2")
+    )
+    write(wild, pb)
+    code = main(["explain", str(pa), str(pb)])
+    out = capsys.readouterr().out
+    print(out.splitlines()[-1])
+    assert code == 1 and out.rstrip().endswith("UNEXPLAINED")
+
+
+def test_likely_causes_api() -> None:
+    from dyncomp.diagnose import likely_causes
+
+    out = likely_causes(ref("RUN_8A"), inject("RUN_8A", "quaternion_conjugate"))
+    print(out[0]["kind"], out[0]["residual"].get("att_q"))
+    assert out[0]["kind"] == "quaternion_conjugate" and out[0]["explains"]
+    assert {"kind", "description", "estimate", "unit", "residual", "evidence"} <= set(out[0])

@@ -225,6 +225,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("rest", nargs=argparse.REMAINDER)
     s.set_defaults(func=None, delegate="compare")
 
+    s = sub.add_parser("explain", help="explain the difference of log B from log A (ranked causes)")
+    s.add_argument("rest", nargs=argparse.REMAINDER)
+    s.set_defaults(func=None, delegate="explain")
+
     s = sub.add_parser(
         "validate", help="check a log (metadata, grid, consistency, t = 0 values, traps)"
     )
@@ -270,6 +274,10 @@ def main(argv: list[str] | None = None) -> int:
         from dyncomp.importers.cli import main_import
 
         return main_import(argv[1:])
+    if argv and argv[0] == "explain":
+        from dyncomp.diagnose.cli import main_explain
+
+        return main_explain(argv[1:])
     if argv and argv[0] == "export":
         from dyncomp.exporters.cli import main_export
 

@@ -31,6 +31,8 @@ MISSING_SWITCHES = (
     "the reference log, not inside the dynamics (their effect on the trajectory is < 1e-6 m)",
     "density scale of the MET atmosphere: approximated by scaling Cd (the same drag force; "
     "the logged density stays unscaled)",
+    "μ alone with a gravity field: the engine requires μ to equal the field file's; the "
+    "field change (field_gemt1) changes both",
     "DE405 vs another ephemeris: only 'no third body' can be rerun",
     "integrator tolerance of the parity mode (fixed-step RK4) and JEOD's update schedule "
     "details: only the two modes and DOP853's rtol/atol",
@@ -141,6 +143,7 @@ CHANGES: tuple[Change, ...] = (
         "mu_gemt1",
         "μ of GEM-T1 (3.98600436e14) instead of the scenario's",
         _edit(_set_mu(GEMT1_MU)),
+        applies=lambda c: not _has_field(c),
     ),
     Change("field_gemt1", "μ and field of GEM-T1 instead of GGM05C", _gemt1, applies=_has_field),
     Change("degree_half", "gravity degree and order halved", _edit(_degree), applies=_has_field),

@@ -24,6 +24,7 @@ KINDS: dict[str, str] = {
     "ut1_offset": "constant Earth rotation angle offset about Z (ΔUT1 = Δθ / GMST rate)",
     "gmst_rate": "Earth rotation angle offset growing linearly in time",
     "eqeq_iers1996": "equation of the equinoxes with the IERS 1996 complementary terms",
+    "earth_frame_rotation": "constant rotation of the Earth-fixed frame (tilt and spin)",
     "frame_bias": "constant inertial rotation equal to the ICRS/J2000 frame bias",
     "inertial_frame_rotation": "constant inertial rotation other than the frame bias",
     "switch_time_offset": "force/torque window switched Δt late (+) or early (−)",

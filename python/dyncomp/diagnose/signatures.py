@@ -375,11 +375,10 @@ def _two_body_burn(
             return np.concatenate([y[3:], -mu * r / np.linalg.norm(r) ** 3 + acc])
 
         m = (t >= lo) & ((t < hi) | (hi == edges[-1]))
-        sol = solve_ivp(
-            f, (lo, hi), s, "DOP853", t_eval=t[m], rtol=1e-12, atol=1e-7, dense_output=False
-        )
-        out[m] = sol.y[:3].T
-        s = solve_ivp(f, (lo, hi), s, "DOP853", rtol=1e-12, atol=1e-7).y[:, -1]
+        sol = solve_ivp(f, (lo, hi), s, "DOP853", rtol=1e-12, atol=1e-7, dense_output=True)
+        if np.any(m):
+            out[m] = sol.sol(t[m])[:3].T
+        s = sol.y[:, -1]
     return out
 
 
@@ -562,6 +561,50 @@ def fit_eqeq(c: Context) -> Cause | None:
     )
 
 
+def fit_earth_frame_rotation(c: Context) -> Cause | None:
+    """A constant rotation of the Earth-fixed frame (tilt and spin), e.g. another body-fixed
+    frame definition (SPICE IAU_EARTH against IAU-76/80 + GAST)."""
+    g = _earth_group(c)
+    if g is None:
+        return None
+    th = c.raw[g].mean(axis=0)
+    sig = c.raw[g].std(axis=0) / math.sqrt(len(c.raw[g]))
+    M = _rot(th)
+    a, b = c.p.a, c.p.b
+
+    def edit(cols):
+        for stem in ("R", "T_j2000_to_ecef"):
+            m = _get_m(b, stem)
+            if m is not None:
+                flat = (M.T @ m).reshape(-1, 9)
+                for k in range(9):
+                    cols[f"{stem}_{k // 3}{k % 3}"] = flat[:, k]
+        re = _get_v(b, ECEF)
+        if re is not None:
+            for k, col in enumerate(ECEF):
+                cols[col] = (re @ M)[:, k]
+
+    cols = dict(b.columns)
+    edit(cols)
+    from dyncomp.logio import FederateLog
+
+    s = group_series(a, FederateLog(columns=cols, meta=b.meta))
+    tilt = float(math.hypot(th[0], th[1]))
+    return c.cause(
+        "earth_frame_rotation",
+        float(np.linalg.norm(th)),
+        "rad",
+        {k: s[k] for k in (*EARTH_GROUPS, "r_ecef") if k in s},
+        f"constant rotation of the Earth-fixed frame θ = [{', '.join(f'{e:.4g}' for e in th)}] "
+        f"rad in ECEF axes: tilt {tilt / 4.84813681109536e-06:.3g}″, spin "
+        f"{th[2] / 4.84813681109536e-06:.3g}″",
+        float(np.linalg.norm(sig)),
+        nparams=3,
+        tilt_rad=tilt,
+        spin_rad=float(th[2]),
+    )
+
+
 def fit_inertial_rotation(c: Context) -> Cause | None:
     a, b = c.p.a, c.p.b
     Ta, Tb = _get_m(a, "T_j2000_to_ecef"), _get_m(b, "T_j2000_to_ecef")
@@ -634,6 +677,7 @@ FITS = (
     fit_ut1,
     fit_gmst_rate,
     fit_eqeq,
+    fit_earth_frame_rotation,
     fit_inertial_rotation,
     fit_ephemeris_time,
 )
