@@ -252,6 +252,7 @@ def _hit(case: str) -> tuple[bool, bool, str]:
     else:
         est_ok = isinstance(top.estimate, float) and abs(top.estimate / want - 1) <= 0.10
     got = "-" if top is None else f"{top.kind} {top.estimate!r} {top.unit} (score {top.score:.3g})"
+    got += f" -> {e.status}"
     return kind_ok, kind_ok and est_ok, f"{case:<28} want {kind} {want!r}; got {got}"
 
 
@@ -332,10 +333,14 @@ def test_attribution_by_reruns(case: str, change: str) -> None:
     from dyncomp.diagnose.attribution import attribute
 
     sid = _scenario(case)
-    rows = attribute(CORPUS[case][0](), sid, ref=ref(sid))
+    b = CORPUS[case][0]()
+    rows = attribute(b, sid, ref=ref(sid))
     for r in rows[:3]:
         print(f"{case}: {r['change']} leaves {r['score']:.3g} (before {r['score_before']:.3g})")
     assert rows[0]["change"] == change and rows[0]["explains"]
+    e = explain(ref(sid), b)
+    e.reruns = rows
+    assert e.status == "EXPLAINED" and e.exit_code() == 0
 
 
 def test_attribution_field_gemt1() -> None:

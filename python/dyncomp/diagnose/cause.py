@@ -48,6 +48,9 @@ class Cause:
     uncertainty: float | None = None
     nparams: int = 1
     details: dict[str, Any] = field(default_factory=dict)
+    #: max over the groups beyond their tolerance (else over those above their floor) of
+    #: residual / difference before the correction
+    fraction_left: float | None = None
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:  # pragma: no cover - a programming error
@@ -55,7 +58,14 @@ class Cause:
 
     @property
     def explains(self) -> bool:
+        """Every group within its tolerance after the correction."""
         return self.score <= 1.0
+
+    @property
+    def dominant(self) -> bool:
+        """At least 99 % of the difference removed in every group (a linearised model's
+        residual can stay above a tight tolerance: ``--rerun`` confirms)."""
+        return self.explains or (self.fraction_left is not None and self.fraction_left <= 0.01)
 
     def rank_key(self) -> float:
         """Residual score, with a mild preference for the simpler model (fewer parameters)."""
@@ -83,6 +93,8 @@ class Cause:
                 "residual": self.residual,
                 "score": self.score,
                 "explains": self.explains,
+                "fraction_left": self.fraction_left,
+                "dominant": self.dominant,
                 "evidence": self.evidence,
                 "details": self.details,
             }

@@ -14,7 +14,8 @@ from dyncomp.diagnose.detectors import detect
 from dyncomp.diagnose.signatures import FITS, Context
 from dyncomp.logio import FederateLog, read_log
 
-NO_DIFFERENCE, EXPLAINED, UNEXPLAINED = "NO_DIFFERENCE", "EXPLAINED", "UNEXPLAINED"
+NO_DIFFERENCE, WITHIN_TOLERANCE = "NO_DIFFERENCE", "WITHIN_TOLERANCE"
+EXPLAINED, LIKELY, UNEXPLAINED = "EXPLAINED", "LIKELY", "UNEXPLAINED"
 
 
 @dataclass
@@ -32,15 +33,17 @@ class Explanation:
         if not significant_of(self.difference):
             return NO_DIFFERENCE
         if max((v / GROUPS[k][1] for k, v in self.difference.items()), default=0) <= 1:
-            return EXPLAINED if self.causes and self.causes[0].score <= 1 else NO_DIFFERENCE
+            return WITHIN_TOLERANCE
         if self.causes and self.causes[0].explains:
             return EXPLAINED
         if any(r.get("explains") for r in self.reruns):
             return EXPLAINED
+        if self.causes and self.causes[0].dominant:
+            return LIKELY
         return UNEXPLAINED
 
     def exit_code(self) -> int:
-        return 1 if self.status == UNEXPLAINED else 0
+        return 1 if self.status in (LIKELY, UNEXPLAINED) else 0
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -88,7 +91,8 @@ class Explanation:
             res = f"{worst[0]} {worst[1]:.3g} {GROUPS[worst[0]][0]}" if worst else "-"
             lines.append(
                 f"   {i}. {c.kind}: {est}{unc} {c.unit}; residual after correction {res} "
-                f"(score {c.score:.3g}{', explains' if c.explains else ''})"
+                f"(score {c.score:.3g}, {c.fraction_left:.2g} of the difference left"
+                f"{'; explains' if c.explains else '; dominant' if c.dominant else ''})"
             )
             lines.append(f"      {c.evidence}")
         for r in self.reruns[:top]:
@@ -119,6 +123,10 @@ def explain(a: FederateLog | str | Path, b: FederateLog | str | Path) -> Explana
             if c is not None:
                 causes.append(c)
         causes += detect(ctx)
+        off = significant(raw)
+        failing = {g: v for g, v in off.items() if v > GROUPS[g][1]} or off
+        for c in causes:
+            c.fraction_left = max(c.residual.get(g, 0.0) / v for g, v in failing.items())
         causes.sort(key=Cause.rank_key)
     return Explanation(str(la.label), str(lb.label), len(p.t), diff, causes, decompose(p))
 
