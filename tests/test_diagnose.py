@@ -389,3 +389,30 @@ def test_likely_causes_api() -> None:
     print(out[0]["kind"], out[0]["residual"].get("att_q"))
     assert out[0]["kind"] == "quaternion_conjugate" and out[0]["explains"]
     assert {"kind", "description", "estimate", "unit", "residual", "evidence"} <= set(out[0])
+
+
+def test_real_orekit_eme2000_is_the_frame_bias(data) -> None:
+    """Orekit's own RUN_2 OEM in EME2000 (python/dyncomp/data/ccsds): the 0.76 m difference
+    is the frame bias, estimated against erfa.bp06 (independent), and removed by it."""
+    from dyncomp.importers.ccsds import import_ccsds
+
+    b = import_ccsds(data / "ccsds" / "RUN_2_orekit_eme2000.oem.kvn", "RUN_2")
+    e = explain(ref("RUN_2"), b)
+    top = e.causes[0]
+    print(e.render(2))
+    want = _bias_angle()
+    print(f"frame bias: estimated {top.estimate:.6g} rad, erfa.bp06 {want:.6g} rad")
+    assert top.kind == "frame_bias" and e.status == "EXPLAINED"
+    assert abs(top.estimate / want - 1) < 1e-3
+    assert top.residual["r_j2000"] < 1e-5 < e.difference["r_j2000"] / 1e4
+
+
+def test_real_jeod_rows_within_tolerance(data) -> None:
+    """JEOD's logged RUN_3B rows against the reference: a difference above the floor but inside
+    every tolerance (status WITHIN_TOLERANCE, exit 0)."""
+    from dyncomp.importers.jeod import import_jeod_csv
+
+    b = import_jeod_csv(data / "jeod" / "RUN_3B_log_state_ASCII.csv", "RUN_3B")
+    e = explain(ref("RUN_3B"), b)
+    print(e.status, {k: f"{v:.3g}" for k, v in e.difference.items()})
+    assert e.status == "WITHIN_TOLERANCE" and e.exit_code() == 0
