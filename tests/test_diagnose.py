@@ -355,13 +355,32 @@ def test_attribution_field_gemt1() -> None:
     assert rows[0]["change"] == "field_gemt1" and rows[0]["score"] < 1e-6
 
 
-def test_cli_explain(tmp_path, capsys) -> None:
-    from dyncomp.cli import main
+def write(log: FederateLog, path) -> None:
     from dyncomp.logio import write_log
 
-    def write(log: FederateLog, path) -> None:
-        meta = {k: v for k, v in log.meta.items() if k != "injected_faults"}
-        write_log(FederateLog(columns=log.columns, meta=meta), path)
+    meta = {k: v for k, v in log.meta.items() if k != "injected_faults"}
+    write_log(FederateLog(columns=log.columns, meta=meta), path)
+
+
+def test_cli_explain_rerun(tmp_path, capsys) -> None:
+    """Cd doubled: the fit alone leaves the linearisation residual (LIKELY, exit 1); with
+    --rerun the Cd×2 rerun reproduces B (EXPLAINED, exit 0)."""
+    from dyncomp.cli import main
+
+    pa, pb = tmp_path / "a.parquet", tmp_path / "b.parquet"
+    write(ref("RUN_6A"), pa)
+    write(CORPUS["cd_x2_const_density"][0](), pb)
+    assert main(["explain", str(pa), str(pb)]) == 1
+    assert capsys.readouterr().out.rstrip().endswith("LIKELY")
+    assert main(["explain", str(pa), str(pb), "--rerun", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    r0 = doc["reruns"][0]
+    print(doc["status"], r0["change"], f"{r0['score']:.3g} (before {r0['score_before']:.3g})")
+    assert doc["status"] == "EXPLAINED" and r0["change"] == "cd_x2"
+
+
+def test_cli_explain(tmp_path, capsys) -> None:
+    from dyncomp.cli import main
 
     pa, pb = tmp_path / "a.parquet", tmp_path / "b.parquet"
     write(ref("RUN_2"), pa)

@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from dyncomp import DyncompInputError
 from dyncomp.catalogue import Scenario, load_scenario
 from dyncomp.conventions import inject_eqeq_iers1996, inject_frame_bias
 from dyncomp.diagnose.common import Pair, group_series, score
@@ -207,6 +208,10 @@ def attribute(
     from dyncomp.federates import run_reference
 
     sid = scenario if scenario is not None else b.meta.get("scenario")
+    if sid is None:
+        raise DyncompInputError(
+            f"{b.label}: the log names no scenario (metadata 'scenario'): reruns need one"
+        )
     sc = sid if isinstance(sid, Scenario) else load_scenario(str(sid))
     ref = ref if ref is not None else run_reference(sc, "reference")
     before = score(group_series(*_paired(ref, b)))

@@ -125,6 +125,12 @@ def _lsq(Ab: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndar
     return x, sig, res
 
 
+def _fit_r(c: Context, basis: np.ndarray) -> tuple[float, float, dict[str, np.ndarray]]:
+    """One-parameter fit Δr_j2000 ≈ x · basis (n, 3): x, 1-σ, the corrected group."""
+    x, sig, res = _lsq(basis.reshape(-1, 1), c.raw["r_j2000"].reshape(-1))
+    return float(x[0]), float(sig[0]), {"r_j2000": res.reshape(-1, 3)}
+
+
 def _state(log, mu: float) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     r, v = _get_v(log, POS), _get_v(log, VEL)
     if r is None or v is None:
@@ -201,17 +207,15 @@ def fit_mu(c: Context) -> Cause | None:
     S = (_kepler_r(c.mu * (1 + eps), r[0], v[0], tau) - _kepler_r(c.mu, r[0], v[0], tau)) / (
         eps * c.mu
     )
-    d = c.raw["r_j2000"]
-    x, sig, res = _lsq(S.reshape(-1, 1), d.reshape(-1))
-    dmu = float(x[0])
+    dmu, sig, corr = _fit_r(c, S)
     return c.cause(
         "mu_difference",
         dmu,
         "m^3/s^2",
-        {"r_j2000": res.reshape(-1, 3)},
+        corr,
         f"Δr fitted by Δμ·∂r/∂μ (two-body sensitivity from A's initial state): Δμ = {dmu:.6g} "
         f"m³/s² (Δμ/μ = {dmu / c.mu:.3g})",
-        float(sig[0]),
+        sig,
     )
 
 
@@ -326,20 +330,18 @@ def _fit_forced(c: Context, stem: str, kind: str, what: str) -> Cause | None:
     n, _ = _orbit_rate(r, v)
     tau = c.p.t - c.p.t[0]
     resp = apply(np.swapaxes(L, 1, 2), cw_forced(n, tau, apply(L, f)))
-    d = c.raw["r_j2000"]
-    x, sig, res = _lsq(resp.reshape(-1, 1), d.reshape(-1))
-    k = float(x[0]) * sign
-    if kind == "drag_scale":
-        est, unit, txt = 1.0 + k, "1", f"drag of B = {1 + k:.4g} × drag of A (Cd, A/m or ρ)"
-    else:
-        est, unit, txt = 1.0 + k, "1", f"third-body acceleration of B = {1 + k:.4g} × A's"
+    x, sig, corr = _fit_r(c, resp)
+    ratio = 1.0 + x * sign
+    who = ("B", "A") if sign > 0 else ("A", "B")  # the force of the log that has it
     return c.cause(
         kind,
-        est,
-        unit,
-        {"r_j2000": res.reshape(-1, 3)},
-        f"Δr fitted by the CW response to {what} ({stem}): {txt}",
-        float(sig[0]),
+        ratio,
+        "1",
+        corr,
+        f"Δr fitted by the CW response to {what} ({stem} of {who[1]}): "
+        f"{what} of {who[0]} = {ratio:.4g} × {who[1]}'s",
+        sig,
+        ratio_of=f"{who[0]}/{who[1]}",
     )
 
 
@@ -430,18 +432,16 @@ def fit_switch_translation(c: Context) -> Cause | None:
     shifted = [(on + h, off + h, a) for on, off, a in wins]
     basis = np.zeros_like(r)
     basis[k0:] = (_two_body_burn(c.mu, t[k0], r[k0], v[k0], shifted, tt) - base) / h
-    d = c.raw["r_j2000"]
-    x, sig, res = _lsq(basis.reshape(-1, 1), d.reshape(-1))
-    dt = float(x[0])
+    dt, sig, corr = _fit_r(c, basis)
     return c.cause(
         "switch_time_offset",
         dt,
         "s",
-        {"r_j2000": res.reshape(-1, 3)},
+        corr,
         f"Δr fitted by the two-body trajectory (from A's state at {t[k0]:g} s, burn "
         f"acceleration from A's a_nongrav rows) with the window(s) "
         f"{', '.join(w['name'] for w in ws)} shifted: Δt = {dt:+.4g} s",
-        float(sig[0]),
+        sig,
     )
 
 
