@@ -435,3 +435,33 @@ def test_real_jeod_rows_within_tolerance(data) -> None:
     e = explain(ref("RUN_3B"), b)
     print(e.status, {k: f"{v:.3g}" for k, v in e.difference.items()})
     assert e.status == "WITHIN_TOLERANCE" and e.exit_code() == 0
+
+
+@pytest.mark.parametrize(
+    ("case", "want"),
+    [
+        ("v0_+1mm/s_intrack", 1e-3),
+        ("r0_+10m_radial_8x8", 10.0),
+        ("cd_x2_const_density", 2.0),
+        ("burn_1s_early_departure", -1.0),
+        ("no_third_body", 0.0),
+    ],
+)
+def test_rerun_at_the_estimate(case: str, want: float) -> None:
+    """The linearised fits leave (Δr)²/r; rerunning the engine at the fitted value and
+    refining by Gauss–Newton on reruns reproduces B to within every tolerance and recovers
+    the injected value (for the initial state: |Δv0| or |Δr0|)."""
+    from dyncomp.diagnose.attribution import confirm
+
+    sid = _scenario(case)
+    b = CORPUS[case][0]()
+    e = explain(ref(sid), b)
+    r = confirm(e.causes, b, sid, top=1)[0]
+    x = np.asarray(r["estimate_rerun"])
+    got = float(np.linalg.norm(x[3:] if want == 1e-3 else x[:3])) if len(x) == 6 else x[0]
+    print(
+        f"{case}: fit {r['estimate_fit']}, rerun {x.tolist()} -> {got:.9g} (injected {want}); "
+        f"score {r['score_before']:.3g} -> {r['score_at_fit']:.3g} -> {r['score']:.3g}"
+    )
+    assert r["explains"] and r["score"] < 1e-2
+    assert abs(got - want) <= 1e-4 * max(abs(want), 1.0)

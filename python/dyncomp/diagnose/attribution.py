@@ -237,3 +237,140 @@ def attribute(
 def _paired(a: FederateLog, b: FederateLog) -> tuple[FederateLog, FederateLog]:
     p = Pair.of(a, b)
     return p.a, p.b
+
+
+# ------------------------------------------------------- reruns at the fitted estimate
+def _p_mu(c: Cfg, x: np.ndarray) -> None:
+    c["gravity"]["mu_earth_m3ps2"] += x[0]
+
+
+def _p_cd(c: Cfg, x: np.ndarray) -> None:
+    c["drag"]["cd"] *= x[0]
+
+
+def _p_windows(c: Cfg, x: np.ndarray) -> None:
+    _windows(float(x[0]))(c)
+
+
+def _p_ut1(c: Cfg, x: np.ndarray) -> None:
+    c["time"]["ut1_minus_tai_s"] += x[0]
+
+
+def _p_tai(c: Cfg, x: np.ndarray) -> None:
+    c["time"]["tai_minus_utc_s"] += x[0]
+    c["time"]["ut1_minus_tai_s"] -= x[0]
+
+
+def _p_third_body(c: Cfg, x: np.ndarray) -> None:
+    for body in ("sun", "moon"):
+        c["gravity"][body]["mu_m3ps2"] *= x[0]
+
+
+def _p_state(c: Cfg, x: np.ndarray) -> None:
+    st = c["initial_state"]
+    st["r_j2000_m"] = (np.asarray(st["r_j2000_m"]) + x[:3]).tolist()
+    st["v_j2000_mps"] = (np.asarray(st["v_j2000_mps"]) + x[3:]).tolist()
+
+
+#: kind -> (parameter setter, x0 from the cause, finite-difference steps, applies to cfg)
+REFINABLE: dict[str, tuple[Callable, Callable, Callable, Callable[[Cfg], bool]]] = {
+    "mu_difference": (
+        _p_mu,
+        lambda c: [c.estimate],
+        lambda x: [max(abs(x[0]) * 1e-3, 1.0)],
+        lambda cfg: not _has_field(cfg),
+    ),
+    "drag_scale": (_p_cd, lambda c: [c.estimate], lambda x: [1e-4], _has_drag),
+    "switch_time_offset": (_p_windows, lambda c: [c.estimate], lambda x: [1e-3], _has_windows),
+    "ut1_offset": (_p_ut1, lambda c: [c.estimate], lambda x: [1e-4], lambda cfg: True),
+    "tai_utc_offset": (_p_tai, lambda c: [c.estimate], lambda x: [1e-3], lambda cfg: True),
+    "third_body": (_p_third_body, lambda c: [c.estimate], lambda x: [1e-4], _has_3b),
+    "initial_state_error": (
+        _p_state,
+        lambda c: [*c.details["dr0_j2000_m"], *c.details["dv0_j2000_mps"]],
+        lambda x: [1e-3] * 3 + [1e-6] * 3,
+        lambda cfg: True,
+    ),
+}
+
+
+def _run_cfg(cfg: Cfg, meta: dict) -> FederateLog:
+    from dyncomp import _core
+
+    out = _core.run_scenario(json.dumps(cfg))
+    cols = {k: np.asarray(v, dtype=float) for k, v in out["columns"].items()}
+    return FederateLog(columns=cols, meta=meta)
+
+
+def _residual_vector(alt: FederateLog, b: FederateLog) -> np.ndarray:
+    from dyncomp.diagnose.common import GROUPS
+
+    s = group_series(*_paired(alt, b))
+    return np.concatenate([v.reshape(-1) / GROUPS[k][1] for k, v in sorted(s.items())])
+
+
+def refine(
+    cause: Any, b: FederateLog, sc: Scenario, ref: FederateLog, iterations: int = 3
+) -> dict[str, Any] | None:
+    """Rerun the reference with the cause's parameters at the fitted estimate, then refine
+    them by Gauss–Newton on the reruns (finite-difference Jacobian, every group weighted by
+    its tolerance). None when the engine has no switch for the cause's kind."""
+    if cause.kind not in REFINABLE:
+        return None
+    setter, x0f, stepf, ok = REFINABLE[cause.kind]
+    base = sc.to_engine_config("reference")
+    if not ok(base):
+        return None
+    meta = copy.deepcopy(ref.meta)
+
+    def run(x: np.ndarray) -> np.ndarray:
+        cfg = copy.deepcopy(base)
+        setter(cfg, x)
+        return _residual_vector(_run_cfg(cfg, meta), b)
+
+    x = np.asarray(x0f(cause), dtype=float)
+    before = float(np.max(np.abs(_residual_vector(ref, b))))
+    f = run(x)
+    first = float(np.max(np.abs(f)))
+    for _ in range(iterations):
+        if np.max(np.abs(f)) <= 1e-3:
+            break
+        h = np.asarray(stepf(x), dtype=float)
+        J = np.column_stack([(run(x + h * e) - f) / h[i] for i, e in enumerate(np.eye(len(x)))])
+        dx, *_ = np.linalg.lstsq(J, -f, rcond=None)
+        x_new = x + dx
+        f_new = run(x_new)
+        if np.max(np.abs(f_new)) >= np.max(np.abs(f)):
+            break
+        x, f = x_new, f_new
+    s = float(np.max(np.abs(f)))
+    return {
+        "change": f"{cause.kind}@estimate",
+        "description": f"{cause.kind} rerun at the fitted value, refined by reruns",
+        "estimate_fit": x0f(cause),
+        "estimate_rerun": x.tolist(),
+        "score_at_fit": first,
+        "score_before": before,
+        "score": s,
+        "reduction": before / s if s > 0 else float("inf"),
+        "explains": s <= 1.0,
+    }
+
+
+def confirm(
+    causes: list[Any], b: FederateLog, scenario: str | Scenario | None = None, top: int = 2
+) -> list[dict[str, Any]]:
+    """:func:`refine` for the top causes that the engine can rerun."""
+    from dyncomp.federates import run_reference
+
+    sid = scenario if scenario is not None else b.meta.get("scenario")
+    if sid is None:
+        return []
+    sc = sid if isinstance(sid, Scenario) else load_scenario(str(sid))
+    ref = run_reference(sc, "reference")
+    out = []
+    for c in causes[:top]:
+        r = refine(c, b, sc, ref)
+        if r is not None:
+            out.append(r)
+    return out

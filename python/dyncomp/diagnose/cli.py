@@ -62,9 +62,9 @@ def main_explain(argv: list[str]) -> int:
         a, b = read_log(args.a), read_log(args.b)
         e = explain(a, b)
         if args.rerun:
-            from dyncomp.diagnose.attribution import attribute
+            from dyncomp.diagnose.attribution import attribute, confirm
 
-            e.reruns = attribute(b, ref=None)
+            e.reruns = sorted(confirm(e.causes, b) + attribute(b), key=lambda r: r["score"])
         print(json.dumps(e.to_dict(), indent=1) if args.json else e.render(args.top))
         return e.exit_code()
     except DyncompInputError as exc:
