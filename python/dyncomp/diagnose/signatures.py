@@ -562,46 +562,63 @@ def fit_eqeq(c: Context) -> Cause | None:
 
 
 def fit_earth_frame_rotation(c: Context) -> Cause | None:
-    """A constant rotation of the Earth-fixed frame (tilt and spin), e.g. another body-fixed
-    frame definition (SPICE IAU_EARTH against IAU-76/80 + GAST)."""
-    g = _earth_group(c)
-    if g is None:
+    """Another Earth-fixed frame: a spin δθ about the Earth-fixed Z axis and a tilt φ of the pole
+    fixed in inertial axes (e.g. SPICE IAU_EARTH against IAU-76/80 + GAST):
+    rotvec(T_B T_Aᵀ) ≈ δθ ẑ + T_A (φx x̂ + φy ŷ), linear least squares for (δθ, φx, φy)."""
+    g = "T_j2000_to_ecef" if "T_j2000_to_ecef" in c.raw else None
+    Ta = _get_m(c.p.a, "T_j2000_to_ecef")
+    if g is None or Ta is None:
         return None
-    th = c.raw[g].mean(axis=0)
-    sig = c.raw[g].std(axis=0) / math.sqrt(len(c.raw[g]))
-    M = _rot(th)
-    a, b = c.p.a, c.p.b
-
-    def edit(cols):
-        for stem in ("R", "T_j2000_to_ecef"):
-            m = _get_m(b, stem)
-            if m is not None:
-                flat = (M.T @ m).reshape(-1, 9)
-                for k in range(9):
-                    cols[f"{stem}_{k // 3}{k % 3}"] = flat[:, k]
-        re = _get_v(b, ECEF)
-        if re is not None:
-            for k, col in enumerate(ECEF):
-                cols[col] = (re @ M)[:, k]
-
+    n = len(c.p.t)
+    B = np.zeros((n, 3, 3))
+    B[:, 2, 0] = 1.0
+    B[:, :, 1] = Ta[:, :, 0]
+    B[:, :, 2] = Ta[:, :, 1]
+    Tb0 = _get_m(c.p.b, "T_j2000_to_ecef")
+    spin, phi, y = 0.0, np.zeros(3), c.raw[g]
+    for _ in range(3):  # the linear model is first order in (δθ, φ): iterate on the rest
+        x, sig, _ = _lsq(B.reshape(-1, 3), y.reshape(-1))
+        spin, phi = spin + float(x[0]), phi + np.array([x[1], x[2], 0.0])
+        M_spin, M_tilt = passive_rot(2, np.full(n, spin)), _rot(phi)
+        y = rotvec(np.swapaxes(M_spin, 1, 2) @ Tb0 @ M_tilt.T @ np.swapaxes(Ta, 1, 2))
+    b = c.p.b
     cols = dict(b.columns)
-    edit(cols)
+    for stem in ("T_j2000_to_ecef", "R"):
+        m = _get_m(b, stem)
+        if m is None:
+            continue
+        # undo: T_B = M_spin T_A M_tilt -> T_A = M_spinᵀ T_B M_tiltᵀ (R: M_spinᵀ R_B, tilt in N P)
+        fixed = (
+            np.swapaxes(M_spin, 1, 2) @ m @ (M_tilt.T if stem == "T_j2000_to_ecef" else np.eye(3))
+        )
+        flat = fixed.reshape(-1, 9)
+        for k in range(9):
+            cols[f"{stem}_{k // 3}{k % 3}"] = flat[:, k]
+    re = _get_v(b, ECEF)
+    Tb = _get_m(b, "T_j2000_to_ecef")
+    if re is not None and Tb is not None:
+        fixedT = np.swapaxes(M_spin, 1, 2) @ Tb @ M_tilt.T
+        re_fixed = apply(fixedT @ np.swapaxes(Tb, 1, 2), re)
+        for k, col in enumerate(ECEF):
+            cols[col] = re_fixed[:, k]
     from dyncomp.logio import FederateLog
 
-    s = group_series(a, FederateLog(columns=cols, meta=b.meta))
-    tilt = float(math.hypot(th[0], th[1]))
+    s = group_series(c.p.a, FederateLog(columns=cols, meta=b.meta))
+    arc = math.pi / 648000.0
+    tilt = float(np.hypot(phi[0], phi[1]))
     return c.cause(
         "earth_frame_rotation",
-        float(np.linalg.norm(th)),
+        float(math.hypot(spin, tilt)),
         "rad",
-        {k: s[k] for k in (*EARTH_GROUPS, "r_ecef") if k in s},
-        f"constant rotation of the Earth-fixed frame θ = [{', '.join(f'{e:.4g}' for e in th)}] "
-        f"rad in ECEF axes: tilt {tilt / 4.84813681109536e-06:.3g}″, spin "
-        f"{th[2] / 4.84813681109536e-06:.3g}″",
+        {k: s[k] for k in ("T_j2000_to_ecef", "R", "r_ecef") if k in s},
+        f"another Earth-fixed frame: spin {spin / arc:.4g}″ about Earth-fixed Z, pole tilt "
+        f"{tilt / arc:.3g}″ (inertial [{phi[0] / arc:.3g}, {phi[1] / arc:.3g}]″); a trajectory "
+        "difference that follows from the field evaluated in that frame is not modelled",
         float(np.linalg.norm(sig)),
         nparams=3,
         tilt_rad=tilt,
-        spin_rad=float(th[2]),
+        spin_rad=spin,
+        tilt_inertial_rad=phi[:2].tolist(),
     )
 
 
