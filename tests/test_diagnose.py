@@ -278,6 +278,19 @@ def test_kinds_are_documented() -> None:
     assert not missing, f"kinds not in docs/diagnosis.md: {missing}"
 
 
+def test_bad_input_is_named() -> None:
+    from dyncomp import DyncompInputError
+
+    a = ref("RUN_2")
+    only_t = FederateLog(columns={"t_s": a.t.copy()}, meta=a.meta)
+    with pytest.raises(DyncompInputError, match="share no compared quantity"):
+        explain(a, only_t)
+    late = FederateLog(columns={k: v[:3] for k, v in a.columns.items()}, meta=a.meta)
+    late.columns["t_s"] = late.columns["t_s"] + 0.5
+    with pytest.raises(DyncompInputError, match="no common log time"):
+        explain(a, late)
+
+
 def test_no_difference() -> None:
     e = explain(ref("RUN_2"), ref("RUN_2"))
     print(e.status, e.difference)

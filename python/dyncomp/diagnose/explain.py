@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from dyncomp import DyncompInputError
 from dyncomp.diagnose.cause import Cause
 from dyncomp.diagnose.common import GROUPS, Pair, group_max, group_series, score, significant
 from dyncomp.diagnose.decompose import decompose
@@ -114,6 +115,11 @@ def explain(a: FederateLog | str | Path, b: FederateLog | str | Path) -> Explana
     lb = b if isinstance(b, FederateLog) else read_log(b)
     p = Pair.of(la, lb)
     raw = group_series(p.a, p.b)
+    if not raw:
+        raise DyncompInputError(
+            f"{la.label} and {lb.label} share no compared quantity (positions, Earth orientation, "
+            "attitude, body rate, Sun/Moon): nothing to explain"
+        )
     diff = group_max(raw)
     causes: list[Cause] = []
     if significant(raw):
