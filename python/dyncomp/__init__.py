@@ -18,12 +18,18 @@ class DyncompInputError(ValueError):
     the file, row and column (or key) at fault and what is allowed."""
 
 
-def __getattr__(name: str):  # lazy: dyncomp.logio imports this module
+def __getattr__(name: str):
+    # lazy: dyncomp.logio imports this module; dyncomp.Simulation needs the catalogue and the
+    # extension, which the package import does not load
     if name == "FederateLog":
         from dyncomp.logio import FederateLog
 
         return FederateLog
+    if name == "Simulation":
+        from dyncomp.simulation import Simulation
+
+        return Simulation
     raise AttributeError(f"module 'dyncomp' has no attribute {name!r}")
 
 
-__all__ = ["DyncompInputError", "FederateLog", "__version__"]
+__all__ = ["DyncompInputError", "FederateLog", "Simulation", "__version__"]

@@ -1,26 +1,26 @@
-//! Bindings of the sim area: `run_scenario(config_json, profile=False) -> dict` and
-//! `available_models()`.
+//! Bindings of the sim area: `run_scenario(config_json, profile=False) -> dict`, the stepping
+//! class `Simulation(config_json)`, `available_models()` and `contract_schema()`.
+
+use std::sync::Mutex;
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use dyncomp_sim::ScenarioConfig;
+use dyncomp_sim::{ScenarioConfig, SimError};
 
-/// Parse the resolved scenario; a type error names the JSON key it happened at.
-fn parse_config(config_json: &str) -> Result<ScenarioConfig, String> {
-    let value: serde_json::Value = serde_json::from_str(config_json)
-        .map_err(|e| format!("scenario JSON is not valid JSON: {e}"))?;
-    // Pretty-printing puts one key per line, so the error's line number identifies the key.
-    let pretty = serde_json::to_string_pretty(&value).map_err(|e| e.to_string())?;
-    serde_json::from_str::<ScenarioConfig>(&pretty).map_err(|e| {
-        let line = pretty
-            .lines()
-            .nth(e.line().saturating_sub(1))
-            .unwrap_or("")
-            .trim();
-        let key = line.split('"').nth(1).unwrap_or("?");
-        format!("scenario config: {e} (near key \"{key}\": {line})")
-    })
+/// Parse the resolved scenario; an error names the path of the key it happened at.
+fn parse_config(config_json: &str) -> PyResult<ScenarioConfig> {
+    dyncomp_sim::parse_contract(config_json).map_err(sim_err)
+}
+
+/// The Python exception of an engine error, with the whole chain of causes in its message:
+/// `DyncompRunError` for a failed integration, `DyncompError` for anything else.
+fn sim_err(e: SimError) -> PyErr {
+    let msg = dyncomp_sim::error_chain(&e);
+    match e {
+        SimError::Integration { .. } => crate::DyncompRunError::new_err(msg),
+        _ => crate::DyncompError::new_err(msg),
+    }
 }
 
 /// Run a resolved scenario (JSON of `dyncomp_sim::config::ScenarioConfig`) and return
@@ -35,16 +35,11 @@ fn run_scenario<'py>(
     config_json: &str,
     profile: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let cfg = parse_config(config_json).map_err(crate::to_py_err)?;
+    let cfg = parse_config(config_json)?;
     let t0 = std::time::Instant::now();
     let out = py
         .allow_threads(|| dyncomp_sim::run_profiled(&cfg, profile))
-        .map_err(|e| match e {
-            dyncomp_sim::SimError::Integration { .. } => {
-                crate::DyncompRunError::new_err(e.to_string())
-            }
-            other => crate::to_py_err(other),
-        })?;
+        .map_err(sim_err)?;
     let wall = t0.elapsed().as_secs_f64();
     let d = PyDict::new(py);
     let cols = PyDict::new(py);
@@ -67,10 +62,7 @@ fn run_scenario<'py>(
         m.set_item(k, v)?;
     }
     d.set_item("models", m)?;
-    let s = PyDict::new(py);
-    s.set_item("steps", out.stats.steps)?;
-    s.set_item("derivative_evaluations", out.stats.derivative_evaluations)?;
-    s.set_item("rejected_steps", out.stats.rejected_steps)?;
+    let s = stats_dict(py, &out.stats)?;
     s.set_item("wall_time_s", wall)?;
     if let Some(p) = &out.stats.profile {
         for (k, v) in [
@@ -97,6 +89,111 @@ fn run_scenario<'py>(
     Ok(d)
 }
 
+fn stats_dict<'py>(py: Python<'py>, st: &dyncomp_sim::RunStats) -> PyResult<Bound<'py, PyDict>> {
+    let s = PyDict::new(py);
+    s.set_item("steps", st.steps)?;
+    s.set_item("derivative_evaluations", st.derivative_evaluations)?;
+    s.set_item("rejected_steps", st.rejected_steps)?;
+    Ok(s)
+}
+
+/// A stepping simulation of one resolved scenario (JSON of the contract):
+/// `advance_to(t)`, `state()`, `log_row()`, `t`, `t_end`, `log_times()`, `models()`,
+/// `stats()`. The GIL is released while it steps.
+#[pyclass(name = "Simulation", module = "dyncomp._core")]
+struct PySimulation {
+    inner: Mutex<dyncomp_sim::Simulation>,
+}
+
+impl PySimulation {
+    fn with<T>(&self, f: impl FnOnce(&mut dyncomp_sim::Simulation) -> T) -> T {
+        let mut g = self.inner.lock().unwrap_or_else(|p| p.into_inner());
+        f(&mut g)
+    }
+}
+
+#[pymethods]
+impl PySimulation {
+    #[new]
+    fn new(py: Python<'_>, config_json: &str) -> PyResult<Self> {
+        let cfg = parse_config(config_json)?;
+        let sim = py
+            .allow_threads(|| dyncomp_sim::Simulation::new(&cfg))
+            .map_err(sim_err)?;
+        Ok(Self {
+            inner: Mutex::new(sim),
+        })
+    }
+
+    /// Integrate to `t_s` (from the current time up to the end of the scenario; on the step
+    /// grid for RK4). Stepping to the log times reproduces `run_scenario` bit for bit.
+    fn advance_to(&self, py: Python<'_>, t_s: f64) -> PyResult<()> {
+        self.with(|sim| py.allow_threads(|| sim.advance_to(t_s)))
+            .map_err(sim_err)
+    }
+
+    /// The state at the current time: r_j2000 [m] (3), v_j2000 [m/s] (3), quaternion
+    /// J2000->body scalar first (4), body rate [rad/s] (3).
+    fn state(&self) -> Vec<f64> {
+        self.with(|sim| sim.state().to_vec())
+    }
+
+    /// The log row of the current time as {column: value} (also kept in the run's log).
+    fn log_row<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let row = self.with(|sim| {
+            sim.log_row().map(|r| {
+                r.into_iter()
+                    .map(|(k, v)| (k.to_string(), v))
+                    .collect::<Vec<_>>()
+            })
+        });
+        let row = row.map_err(sim_err)?;
+        let d = PyDict::new(py);
+        for (k, v) in row {
+            d.set_item(k, v)?;
+        }
+        Ok(d)
+    }
+
+    /// Current simulation time [s].
+    #[getter]
+    fn t(&self) -> f64 {
+        self.with(|sim| sim.t())
+    }
+
+    /// End of the scenario [s].
+    #[getter]
+    fn t_end(&self) -> f64 {
+        self.with(|sim| sim.t_end())
+    }
+
+    /// The scenario's log times [s].
+    fn log_times(&self) -> Vec<f64> {
+        self.with(|sim| sim.log_times())
+    }
+
+    /// What the run uses, {key: description} (the log metadata's models).
+    fn models<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for (k, v) in self.with(|sim| sim.describe()) {
+            d.set_item(k, v)?;
+        }
+        Ok(d)
+    }
+
+    /// Work counters so far: steps, derivative_evaluations, rejected_steps.
+    fn stats<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let st = self.with(|sim| sim.stats());
+        stats_dict(py, &st)
+    }
+}
+
+/// The JSON Schema of the contract (`ScenarioConfig`), as JSON text.
+#[pyfunction]
+fn contract_schema() -> String {
+    dyncomp_sim::contract_schema_text()
+}
+
 /// Models wired into the reference federate and working in this build.
 #[pyfunction]
 fn available_models() -> Vec<String> {
@@ -109,5 +206,7 @@ fn available_models() -> Vec<String> {
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(available_models, m)?)?;
+    m.add_function(wrap_pyfunction!(contract_schema, m)?)?;
+    m.add_class::<PySimulation>()?;
     Ok(())
 }

@@ -31,7 +31,7 @@ fn main() {
         println!(
             "{} {}: best {:.3} ms, steps {}, evals {}, {:.3} us/eval",
             cfg.id,
-            cfg.integrator.method,
+            cfg.integrator.method.name(),
             best * 1e3,
             st.steps,
             st.derivative_evaluations,

@@ -4,12 +4,16 @@
 //! the TOML scenario files, resolves fragments and validates them) and the Rust engine.
 //! Every field is SI; angles are radians unless the name says `_deg`. Every field is
 //! required (no serde defaults): a missing key is a catalogue bug and fails loudly.
-//! `docs/scenario_format.md` documents the same structure from the TOML side.
+//! `docs/scenario_format.md` documents the same structure from the TOML side. The one optional
+//! field is [`ScenarioConfig::policies`] (absent: the default preset of the integrator method).
+//! Enumerations are serde enums (snake_case strings); the JSON Schema of the contract,
+//! `python/dyncomp/contract.schema.json`, is generated from these types ([`contract_schema`]).
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// A complete, resolved scenario.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioConfig {
     /// Scenario id, e.g. "RUN_2".
@@ -39,11 +43,188 @@ pub struct ScenarioConfig {
     /// Scheduled forces/torques in the structural frame, active on [t_on_s, t_off_s).
     pub wrenches: Vec<Wrench>,
     pub integrator: IntegratorConfig,
+    /// Evaluation policies (Earth-orientation refresh, third-body formula, drag-input hold,
+    /// quaternion normalisation), independent of the integrator: a preset name or explicit
+    /// settings. Absent: the default preset of `integrator.method` ([`IntegratorMethod`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub policies: Option<PolicySpec>,
     pub euler_sequences: EulerSequences,
 }
 
+/// The JSON Schema (draft 2020-12 compatible subset written by schemars) of [`ScenarioConfig`].
+pub fn contract_schema() -> serde_json::Value {
+    let schema = schemars::schema_for!(ScenarioConfig);
+    serde_json::to_value(schema).expect("the schema serialises")
+}
+
+/// Atmosphere model of the run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AtmosphereModel {
+    /// MET V2.0 (JEOD's flavour).
+    Met2,
+    /// No atmosphere (drag then needs a constant density).
+    None,
+}
+
+/// Reference frame of an initial attitude or body rate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AttitudeReference {
+    /// Local vertical, local horizontal of the initial orbit.
+    Lvlh,
+    /// Inertial J2000.
+    J2000,
+}
+
+/// Integrator of the translational and rotational state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum IntegratorMethod {
+    /// Classical fixed-step RK4; default policies: the `jeod_parity` preset.
+    Rk4Parity,
+    /// Classical fixed-step RK4; default policies: the `exact` preset.
+    Rk4,
+    /// Adaptive Dormand-Prince 8(5,3) with dense output; default policies: `exact`.
+    Dop853,
+}
+
+impl IntegratorMethod {
+    /// The contract's name of the method.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Rk4Parity => "rk4_parity",
+            Self::Rk4 => "rk4",
+            Self::Dop853 => "dop853",
+        }
+    }
+    /// The preset of policies used when the contract gives none.
+    pub fn default_preset(self) -> PolicyPreset {
+        match self {
+            Self::Rk4Parity => PolicyPreset::JeodParity,
+            Self::Rk4 | Self::Dop853 => PolicyPreset::Exact,
+        }
+    }
+}
+
+/// Policies by preset name or given one by one.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(untagged)]
+pub enum PolicySpec {
+    Preset(PolicyPreset),
+    Explicit(Policies),
+}
+
+/// Named sets of policies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum PolicyPreset {
+    /// JEOD's update schedule: P, N and EqEq refreshed every `earth.rnp_update_interval_s`
+    /// (JEOD: 60 s), direct-minus-indirect third body, drag density and wind at the step start,
+    /// quaternion normalised after every step. With RK4 at 0.03125 s: "JEOD parity".
+    JeodParity,
+    /// Every quantity at the instant of each evaluation, Battin's third-body form, quaternion
+    /// normalised at integrator restarts and in reported states.
+    Exact,
+}
+
+/// Evaluation policies, each independent of the integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Policies {
+    pub earth_orientation: EarthOrientationPolicy,
+    pub third_body: ThirdBodyFormula,
+    pub drag_inputs: DragInputHold,
+    pub quaternion_normalisation: QuaternionNormalisation,
+}
+
+/// How often the Earth orientation's slow part is formed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum EarthOrientationPolicy {
+    /// IAU-76/80 evaluated at every instant.
+    Exact,
+    /// JEOD's schedule: precession, nutation and the equation of the equinoxes refreshed at
+    /// t = 0 and every `interval_s` (held in between), GAST from JEOD's GMST at every evaluation.
+    Refresh { interval_s: f64 },
+}
+
+/// Form of the third-body perturbation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ThirdBodyFormula {
+    /// Battin's f(q) form (no cancellation of the direct and indirect terms).
+    Battin,
+    /// Direct minus indirect term (JEOD's original method).
+    DirectMinusIndirect,
+}
+
+/// When the drag law's inputs (atmosphere density, co-rotating wind) are evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum DragInputHold {
+    /// At every derivative evaluation.
+    EachEvaluation,
+    /// At the start of each step, held over its stages (JEOD; fixed-step integrators only).
+    StepStart,
+}
+
+/// When the attitude quaternion is brought back to unit norm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum QuaternionNormalisation {
+    /// After every step (fixed-step integrators only).
+    EveryStep,
+    /// After every integrator restart (force switch, Earth-orientation refresh) and in every
+    /// reported state (log rows, `Simulation::state`).
+    AtRestarts,
+}
+
+impl ScenarioConfig {
+    /// The policies of this run: the contract's, or the method's default preset.
+    pub fn resolved_policies(&self) -> (Policies, Option<PolicyPreset>) {
+        match &self.policies {
+            Some(PolicySpec::Explicit(p)) => (*p, None),
+            Some(PolicySpec::Preset(p)) => (p.policies(self), Some(*p)),
+            None => {
+                let p = self.integrator.method.default_preset();
+                (p.policies(self), Some(p))
+            }
+        }
+    }
+}
+
+impl PolicyPreset {
+    /// The contract's name of the preset.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::JeodParity => "jeod_parity",
+            Self::Exact => "exact",
+        }
+    }
+    /// The policies of the preset for a scenario (JEOD parity takes the scenario's RNP interval).
+    pub fn policies(self, cfg: &ScenarioConfig) -> Policies {
+        match self {
+            Self::JeodParity => Policies {
+                earth_orientation: EarthOrientationPolicy::Refresh {
+                    interval_s: cfg.earth.rnp_update_interval_s,
+                },
+                third_body: ThirdBodyFormula::DirectMinusIndirect,
+                drag_inputs: DragInputHold::StepStart,
+                quaternion_normalisation: QuaternionNormalisation::EveryStep,
+            },
+            Self::Exact => Policies {
+                earth_orientation: EarthOrientationPolicy::Exact,
+                third_body: ThirdBodyFormula::Battin,
+                drag_inputs: DragInputHold::EachEvaluation,
+                quaternion_normalisation: QuaternionNormalisation::AtRestarts,
+            },
+        }
+    }
+}
+
 /// Epoch and fixed time-scale offsets.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TimeConfig {
     /// UTC calendar date of t = 0: [year, month, day, hour, minute] and seconds.
@@ -57,7 +238,7 @@ pub struct TimeConfig {
     pub tt_minus_tai_s: f64,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct EarthConfig {
     /// Ellipsoid equatorial radius [m] (geodetic coordinates).
@@ -68,12 +249,12 @@ pub struct EarthConfig {
     pub omega_radps: f64,
     /// Polar motion x_p, y_p [rad]; `None` = no polar motion.
     pub polar_motion_rad: Option<[f64; 2]>,
-    /// Interval of the full P, N, equation-of-equinoxes update [s] (JEOD: 60).
-    /// Only the JEOD-parity integrator honours it; the fast mode evaluates RNP exactly.
+    /// Interval of the full P, N, equation-of-equinoxes update [s] (JEOD: 60), used by the
+    /// `jeod_parity` policy preset (explicit policies give their own interval).
     pub rnp_update_interval_s: f64,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct GravityConfig {
     /// Earth gravitational parameter [m^3/s^2] (that of the field in use).
@@ -88,7 +269,7 @@ pub struct GravityConfig {
     pub moon: ThirdBody,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FieldConfig {
     /// Field name as in the catalogue, e.g. "GGM05C".
@@ -103,7 +284,7 @@ pub struct FieldConfig {
     pub order: usize,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ThirdBody {
     /// Apply this body's point-mass perturbation (direct minus indirect term).
@@ -111,17 +292,16 @@ pub struct ThirdBody {
     pub mu_m3ps2: f64,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct AtmosphereConfig {
-    /// "met2" (MET V2.0) or "none".
-    pub model: String,
+    pub model: AtmosphereModel,
     pub f107: f64,
     pub f107_avg: f64,
     pub ap: f64,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct DragConfig {
     pub enabled: bool,
@@ -133,7 +313,7 @@ pub struct DragConfig {
     pub wind_omega_radps: f64,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MassConfig {
     pub name: String,
@@ -146,25 +326,25 @@ pub struct MassConfig {
     pub t_struct_to_body: [[f64; 3]; 3],
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct InitialState {
     /// Centre-of-mass position and velocity, Earth-centred J2000 [m, m/s].
     pub r_j2000_m: [f64; 3],
     pub v_j2000_mps: [f64; 3],
-    /// Reference frame of the initial attitude: "lvlh" or "j2000".
-    pub attitude_reference: String,
+    /// Reference frame of the initial attitude.
+    pub attitude_reference: AttitudeReference,
     /// "yaw_pitch_roll", "roll_pitch_yaw" or "pitch_yaw_roll".
     pub attitude_sequence: String,
     /// Angles in the order of the sequence [rad].
     pub attitude_angles_rad: [f64; 3],
-    /// Frame the initial body rate is relative to: "lvlh" or "j2000" (inertial).
-    pub rate_reference: String,
+    /// Frame the initial body rate is relative to (j2000: inertial).
+    pub rate_reference: AttitudeReference,
     /// Body rate relative to `rate_reference`, in body axes [rad/s].
     pub rate_body_radps: [f64; 3],
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Wrench {
     pub name: String,
@@ -176,19 +356,18 @@ pub struct Wrench {
     pub t_off_s: f64,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct IntegratorConfig {
-    /// "rk4_parity" (JEOD-parity fixed-step RK4 and JEOD's update schedule) or "dop853".
-    pub method: String,
-    /// Fixed step for rk4_parity [s]; initial step guess for dop853.
+    pub method: IntegratorMethod,
+    /// Fixed step for rk4 / rk4_parity [s]; initial step guess for dop853.
     pub step_s: f64,
     /// Relative and absolute tolerance (dop853 only).
     pub rtol: f64,
     pub atol: f64,
 }
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct EulerSequences {
     /// Sequence of the logged LVLH->body Euler angles (JEOD: "pitch_yaw_roll").

@@ -1,0 +1,312 @@
+//! The environment of a run: time scales, Earth orientation, ephemeris and
+//! atmosphere, built once from the contract and passed into every model call; and the optional
+//! per-model profiler.
+
+use dyncomp_atmos::{met_atmosphere_with, MetInputs, MetOptions, MetOutput};
+use dyncomp_ephem::De405;
+use dyncomp_frames::{
+    earth_orientation_with_nutation, geodetic_from_ecef, gmst_seconds_jeod, jeod_ut1_tjt,
+    polar_motion, wrap_two_pi, EarthOrientation, NutationFit, ParityEarthOrientation,
+};
+use dyncomp_math::{mat_mul, mat_vec, rot3, Mat3, Vec3};
+use dyncomp_time::TimeModel;
+use std::cell::Cell;
+use std::time::Instant;
+
+use crate::ModelError;
+
+/// Parts of the work that the optional profile times separately.
+#[derive(Debug, Clone, Copy)]
+pub enum Slot {
+    /// Earth field (point mass or spherical harmonics), third-body formulas, gradient.
+    Gravity = 0,
+    /// DE405 Sun and Moon positions.
+    Ephemeris = 1,
+    /// MET V2.0 (with its geodetic conversion).
+    Atmosphere = 2,
+    /// Precession, nutation, sidereal time (J2000 -> Earth-fixed).
+    EarthOrientation = 3,
+}
+
+/// Accumulated wall time and call count per [`Slot`]; does nothing unless `enabled` (the hot
+/// path then pays one predictable branch per model call and never reads the clock).
+#[derive(Debug, Clone, Default)]
+pub struct Profiler {
+    pub enabled: bool,
+    pub seconds: Cell<[f64; 4]>,
+    pub calls: Cell<[u64; 4]>,
+}
+
+impl Profiler {
+    /// Clock reading when profiling, else nothing.
+    #[inline(always)]
+    pub fn start(&self) -> Option<Instant> {
+        if self.enabled {
+            Some(Instant::now())
+        } else {
+            None
+        }
+    }
+
+    /// Add the time since `t0` (from [`Profiler::start`]) to `slot`.
+    #[inline(always)]
+    pub fn stop(&self, t0: Option<Instant>, slot: Slot) {
+        if let Some(t0) = t0 {
+            self.add(slot, t0.elapsed().as_secs_f64());
+        }
+    }
+
+    #[cold]
+    fn add(&self, slot: Slot, dt_s: f64) {
+        let (mut s, mut c) = (self.seconds.get(), self.calls.get());
+        s[slot as usize] += dt_s;
+        c[slot as usize] += 1;
+        self.seconds.set(s);
+        self.calls.set(c);
+    }
+}
+
+/// Solar and geomagnetic inputs of MET.
+#[derive(Debug, Clone, Copy)]
+pub struct MetSettings {
+    pub f107: f64,
+    pub f107_avg: f64,
+    pub ap: f64,
+}
+
+/// How the Earth orientation is formed at an evaluation.
+#[allow(clippy::large_enum_variant)] // one per run, never moved in the loop
+pub enum EarthMode {
+    /// Refresh policy (JEOD's schedule): P, N, EqEq held (refreshed by the propagator every
+    /// interval, [`Environment::refresh_earth_orientation`]), GAST from JEOD's GMST at every call.
+    Parity(ParityEarthOrientation),
+    /// Every quantity evaluated at the instant (IAU-76/80), the nutation angles from a
+    /// Chebyshev fit of the 106-term series over the run (error ~1e-18 rad, measured by
+    /// dyncomp_frames' test), precession, obliquity and GMST exact.
+    Exact(NutationFit),
+}
+
+/// The environment of a run, built once from the contract and passed into every model call:
+/// time scales, Earth orientation (by its policy), ephemeris and atmosphere,
+/// with the time-keyed caches of one evaluation's quantities.
+pub struct Environment {
+    pub time: TimeModel,
+    pub earth: EarthMode,
+    pub polar: Option<[f64; 2]>,
+    pub ephem: Option<De405>,
+    /// MET inputs when the atmosphere is modelled.
+    pub met: Option<MetSettings>,
+    /// Ellipsoid of the geodetic coordinates.
+    pub r_eq_m: f64,
+    pub flattening_inv: f64,
+    /// Optional per-model timings (off: no clock reads).
+    pub prof: Profiler,
+    /// Last J2000 -> Earth-fixed matrix of a derivative evaluation, by simulation time: RK4's
+    /// stages 2 and 3 share a time, and its stage 4 is the next step's stage 1. Cleared by
+    /// [`Environment::clear_time_caches`] whenever the parity model's slow part is refreshed.
+    pub t_ecef_cache: Cell<Option<(f64, Mat3)>>,
+    /// Parity mode: N P of the current slow part and its EqEq (cleared with the time caches).
+    pub np_cache: Cell<Option<(Mat3, f64)>>,
+    /// Last Sun and Moon positions, by simulation time (a pure function of time).
+    pub sun_moon_cache: Cell<Option<(f64, SunMoonPos)>>,
+}
+
+/// Geocentric Sun and Moon positions [m], J2000.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SunMoonPos {
+    pub r_sun: Vec3,
+    pub r_moon: Vec3,
+}
+
+impl Environment {
+    /// Earth orientation at simulation time `t_s` (parity cache or exact).
+    pub fn orientation(&self, t_s: f64) -> EarthOrientation {
+        let t0 = self.prof.start();
+        let eo = self.orientation_untimed(t_s);
+        self.prof.stop(t0, Slot::EarthOrientation);
+        eo
+    }
+
+    fn orientation_untimed(&self, t_s: f64) -> EarthOrientation {
+        match &self.earth {
+            EarthMode::Parity(p) => p.at_sim_time(&self.time, t_s),
+            EarthMode::Exact(fit) => {
+                let jd_tt = self.time.jd_tt(t_s);
+                let (dpsi, deps) = fit.at(jd_tt);
+                earth_orientation_with_nutation(
+                    jd_tt,
+                    self.time.jd_ut1(t_s),
+                    self.polar,
+                    dpsi,
+                    deps,
+                )
+            }
+        }
+    }
+
+    /// Earth orientation used inside a derivative evaluation. Parity mode: JEOD's per-evaluation
+    /// axial-rotation update, GAST = GMST + EqEq added as angles with GMST from the sidereal
+    /// seconds reduced modulo one day (measured: reproduces JEOD's RUN_3B trajectory to 1.5e-6 m,
+    /// where the seconds-domain GAST of the logged 60-s update gives 1.8e-5 m).
+    pub fn orientation_deriv(&self, t_s: f64) -> EarthOrientation {
+        let t0 = self.prof.start();
+        let mut eo = self.orientation_untimed(t_s);
+        if matches!(self.earth, EarthMode::Parity(_)) {
+            let (gmst, gast) = self.parity_gmst_gast(t_s, eo.eqeq);
+            eo.gmst = gmst;
+            eo.gast = gast;
+            eo.r = rot3(gast);
+            let rnp = mat_mul(&eo.r, &mat_mul(&eo.n, &eo.p));
+            eo.t_j2000_to_ecef = if self.polar.is_some() {
+                mat_mul(&eo.w, &rnp)
+            } else {
+                rnp
+            };
+        }
+        self.prof.stop(t0, Slot::EarthOrientation);
+        eo
+    }
+
+    /// GMST and GAST [rad] of the parity per-evaluation update (see [`Environment::orientation_deriv`]).
+    fn parity_gmst_gast(&self, t_s: f64, eqeq: f64) -> (f64, f64) {
+        let secs = gmst_seconds_jeod(jeod_ut1_tjt(&self.time, t_s));
+        let gmst = (secs % 86400.0) / 240.0 * (std::f64::consts::PI / 180.0);
+        (gmst, wrap_two_pi(gmst + eqeq))
+    }
+
+    /// `orientation_deriv(t_s).t_j2000_to_ecef`, reused when asked again for the same time; in
+    /// parity mode formed from the cached N P product of the current slow part (same arithmetic).
+    pub fn t_ecef_deriv(&self, t_s: f64) -> Mat3 {
+        if let Some((t, m)) = self.t_ecef_cache.get() {
+            if t == t_s {
+                return m;
+            }
+        }
+        let m = match &self.earth {
+            EarthMode::Parity(par) => {
+                let t0 = self.prof.start();
+                let (np, eqeq) = match self.np_cache.get() {
+                    Some(c) => c,
+                    None => {
+                        let (p, n, eqeq) = par.slow_matrices();
+                        let c = (mat_mul(&n, &p), eqeq);
+                        self.np_cache.set(Some(c));
+                        c
+                    }
+                };
+                let (_, gast) = self.parity_gmst_gast(t_s, eqeq);
+                let rnp = mat_mul(&rot3(gast), &np);
+                let m = match self.polar {
+                    Some([xp, yp]) => mat_mul(&polar_motion(xp, yp), &rnp),
+                    None => rnp,
+                };
+                self.prof.stop(t0, Slot::EarthOrientation);
+                m
+            }
+            EarthMode::Exact(_) => self.orientation_deriv(t_s).t_j2000_to_ecef,
+        };
+        self.t_ecef_cache.set(Some((t_s, m)));
+        m
+    }
+
+    /// The refresh policy's slow update (P, N, EqEq) at simulation time `t_s`; nothing under
+    /// the exact policy.
+    pub fn refresh_earth_orientation(&mut self, t_s: f64) {
+        if let EarthMode::Parity(p) = &mut self.earth {
+            p.update_slow(self.time.jd_tt(t_s));
+        }
+        self.clear_time_caches();
+    }
+
+    /// Forget the time-keyed values (the Earth orientation model changed).
+    pub fn clear_time_caches(&self) {
+        self.t_ecef_cache.set(None);
+        self.np_cache.set(None);
+    }
+
+    /// [`Environment::sun_moon`], reused when asked again for the same time.
+    pub fn sun_moon_deriv(&self, t_s: f64) -> Result<Option<SunMoonPos>, ModelError> {
+        if let Some((t, sm)) = self.sun_moon_cache.get() {
+            if t == t_s {
+                return Ok(Some(sm));
+            }
+        }
+        let sm = self.sun_moon(t_s)?;
+        if let Some(sm) = sm {
+            self.sun_moon_cache.set(Some((t_s, sm)));
+        }
+        Ok(sm)
+    }
+
+    /// MET V2.0 at the vehicle: geodetic coordinates in the Earth-fixed frame of the current
+    /// orientation, UTC truncated Julian date (SCENARIOS.md sec. 6).
+    pub fn met_at(&self, t_s: f64, r_j2000: Vec3) -> Result<MetOutput, ModelError> {
+        self.met_with(t_s, r_j2000, false)
+    }
+
+    /// MET for a density that is only logged (drag off): above the model's 2500 km top the
+    /// equations are evaluated anyway (an extrapolation, recorded in the log metadata) rather
+    /// than stopping a run whose dynamics do not depend on it.
+    pub fn met_logged_only(&self, t_s: f64, r_j2000: Vec3) -> Result<MetOutput, ModelError> {
+        self.met_with(t_s, r_j2000, true)
+    }
+
+    fn met_with(
+        &self,
+        t_s: f64,
+        r_j2000: Vec3,
+        extrapolate: bool,
+    ) -> Result<MetOutput, ModelError> {
+        if self.met.is_none() {
+            return Err(ModelError::NoAtmosphere);
+        }
+        let t_ecef = self.orientation(t_s).t_j2000_to_ecef;
+        self.met_in_frame(t_s, &t_ecef, r_j2000, extrapolate)
+    }
+
+    /// MET at the vehicle with the J2000 -> Earth-fixed matrix already formed for `t_s`.
+    pub fn met_in_frame(
+        &self,
+        t_s: f64,
+        t_j2000_to_ecef: &Mat3,
+        r_j2000: Vec3,
+        extrapolate: bool,
+    ) -> Result<MetOutput, ModelError> {
+        let Some(m) = &self.met else {
+            return Err(ModelError::NoAtmosphere);
+        };
+        let t0 = self.prof.start();
+        let r_ecef = mat_vec(t_j2000_to_ecef, r_j2000);
+        let (lat, lon, alt) = geodetic_from_ecef(r_ecef, self.r_eq_m, self.flattening_inv);
+        let inp = MetInputs {
+            alt_geodetic_m: alt,
+            lat_geodetic_rad: lat,
+            lon_rad: lon,
+            tjt_utc: self.time.tjt_utc(t_s),
+            f107: m.f107,
+            f107_avg: m.f107_avg,
+            ap: m.ap,
+        };
+        let opt = MetOptions {
+            extrapolate_above_top: extrapolate,
+            ..MetOptions::default()
+        };
+        let out =
+            met_atmosphere_with(&inp, opt).map_err(|source| ModelError::Atmosphere { t_s, source });
+        self.prof.stop(t0, Slot::Atmosphere);
+        out
+    }
+
+    /// Geocentric Sun and Moon from DE405 at TT (JEOD's ephemeris time argument).
+    pub fn sun_moon(&self, t_s: f64) -> Result<Option<SunMoonPos>, ModelError> {
+        let Some(e) = &self.ephem else {
+            return Ok(None);
+        };
+        let t0 = self.prof.start();
+        let jd = self.time.jd_tt(t_s);
+        let sm = e.sun_moon_positions_geocentric_j2000((jd.day, jd.frac));
+        self.prof.stop(t0, Slot::Ephemeris);
+        let (r_sun, r_moon) = sm.map_err(|source| ModelError::Ephemeris { t_s, source })?;
+        Ok(Some(SunMoonPos { r_sun, r_moon }))
+    }
+}

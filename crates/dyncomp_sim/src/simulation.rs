@@ -1,0 +1,1225 @@
+//! The stepping engine: [`Simulation::new`] builds the environment, the models and the
+//! propagator from the contract; [`Simulation::advance_to`] integrates to a time;
+//! [`Simulation::state`] and [`Simulation::log_row`] report the state there. The batch run
+//! ([`crate::run`]) is a loop over the log times.
+
+use dyncomp_dynamics::{
+    quat_from_transform, quat_normalize, quat_to_transform, rk4_step, Dop853, Dop853Settings,
+};
+use dyncomp_ephem::De405;
+use dyncomp_frames::{
+    check_ellipsoid, euler_to_matrix, geodetic_from_ecef, lvlh_from_rv, matrix_to_euler,
+    EulerSequence, NutationFit, ParityEarthOrientation,
+};
+use dyncomp_gravity::SphericalHarmonics;
+use dyncomp_math::{inverse, mat_mul, mat_vec, transpose, Mat3, Vec3, ZERO3};
+use dyncomp_time::TimeModel;
+use std::cell::Cell;
+
+use crate::config::{
+    AtmosphereModel, AttitudeReference, DragInputHold, EarthOrientationPolicy, IntegratorMethod,
+    Policies, PolicyPreset, QuaternionNormalisation, ScenarioConfig, ThirdBodyFormula, Wrench,
+};
+use crate::dynamics::{split, Dynamics, MassProperties, State};
+use crate::environment::{EarthMode, Environment, MetSettings, Profiler};
+use crate::kernels::{osculating_elements, w_inertial_from_lvlh_rate};
+use crate::models::{
+    Body, Description, Drag, DragDensity, EarthGravity, ForceModel, GravityGradientTorque, Held,
+    ThirdBody, TorqueModel, Wrenches,
+};
+use crate::{ModelError, ModelProfile, RunOutput, RunStats, SimError, StepFailure};
+use dyncomp_atmos::MET_TOP_ALTITUDE_M;
+
+/// Column store of the log, in insertion order.
+#[derive(Default)]
+struct Log {
+    cols: Vec<(String, Vec<f64>)>,
+    row: usize,
+    k: usize,
+}
+
+impl Log {
+    fn start_row(&mut self) {
+        self.k = 0;
+    }
+    /// Append `x` to the next column; the name is formed only for the first row.
+    fn put_fmt(&mut self, name: impl FnOnce() -> String, x: f64) {
+        if self.row == 0 {
+            self.cols.push((name(), Vec::new()));
+        }
+        self.cols[self.k].1.push(x);
+        self.k += 1;
+    }
+    fn put(&mut self, name: &str, x: f64) {
+        debug_assert!(self.row == 0 || self.cols[self.k].0 == name);
+        self.put_fmt(|| name.to_string(), x);
+    }
+    fn put3(&mut self, prefix: &str, suffix: &str, v: Vec3) {
+        for (i, c) in ["x", "y", "z"].iter().enumerate() {
+            self.put_fmt(|| format!("{prefix}_{c}{suffix}"), v[i]);
+        }
+    }
+    fn put_mat(&mut self, prefix: &str, m: &Mat3) {
+        for i in 0..3 {
+            for j in 0..3 {
+                self.put_fmt(|| format!("{prefix}_{i}{j}"), m[i][j]);
+            }
+        }
+    }
+    fn end_row(&mut self) {
+        self.row += 1;
+    }
+}
+
+/// x > 0 and finite.
+fn positive(x: f64) -> bool {
+    x > 0.0 && x.is_finite()
+}
+
+fn invalid(cfg: &ScenarioConfig, key: &str, reason: impl Into<String>) -> SimError {
+    SimError::InvalidConfig {
+        scenario: cfg.id.clone(),
+        key: key.to_string(),
+        reason: reason.into(),
+    }
+}
+
+fn invalid_from(
+    cfg: &ScenarioConfig,
+    key: &str,
+    source: impl std::error::Error + Send + Sync + 'static,
+) -> SimError {
+    SimError::InvalidValue {
+        scenario: cfg.id.clone(),
+        key: key.to_string(),
+        source: Box::new(source),
+    }
+}
+
+fn seq(cfg: &ScenarioConfig, key: &str, name: &str) -> Result<EulerSequence, SimError> {
+    EulerSequence::from_name(name).map_err(|e| {
+        invalid(cfg, key, format!("{e}; use yaw_pitch_roll, roll_pitch_yaw or pitch_yaw_roll (or another JEOD sequence name)"))
+    })
+}
+
+/// Initial J2000->body matrix and inertial body rate of the contract (SCENARIOS.md 10.3, 10.4).
+pub(crate) fn initial_attitude(cfg: &ScenarioConfig) -> Result<(Mat3, Vec3), SimError> {
+    let is = &cfg.initial_state;
+    let (r, v) = (is.r_j2000_m, is.v_j2000_mps);
+    let s = seq(
+        cfg,
+        "initial_state.attitude_sequence",
+        &is.attitude_sequence,
+    )?;
+    let t_ref_body = euler_to_matrix(s, is.attitude_angles_rad);
+    let t_j2000_body = match is.attitude_reference {
+        AttitudeReference::Lvlh => mat_mul(&t_ref_body, &lvlh_from_rv(r, v)),
+        AttitudeReference::J2000 => t_ref_body,
+    };
+    let w = match is.rate_reference {
+        AttitudeReference::Lvlh => {
+            // Body rate wrt LVLH plus the LVLH rate [0, -|h|/r^2, 0] brought into body axes.
+            let t_lvlh_body = mat_mul(&t_j2000_body, &transpose(&lvlh_from_rv(r, v)));
+            w_inertial_from_lvlh_rate(&t_lvlh_body, is.rate_body_radps, r, v)
+        }
+        AttitudeReference::J2000 => is.rate_body_radps,
+    };
+    Ok((t_j2000_body, w))
+}
+
+/// Time model, Earth orientation (by its policy), gravity field, ephemeris and atmosphere.
+fn build_environment(cfg: &ScenarioConfig, pol: &Policies) -> Result<Environment, SimError> {
+    let tc = &cfg.time;
+    let time = TimeModel::try_new(
+        tc.epoch_utc_ymdhm,
+        tc.epoch_utc_sec,
+        tc.tai_minus_utc_s,
+        tc.ut1_minus_tai_s,
+        tc.tt_minus_tai_s,
+    )
+    .map_err(|e| invalid_from(cfg, "time", e))?;
+    let polar = cfg.earth.polar_motion_rad;
+    let earth = match pol.earth_orientation {
+        EarthOrientationPolicy::Refresh { .. } => {
+            EarthMode::Parity(ParityEarthOrientation::new(time.jd_tt(0.0), polar))
+        }
+        EarthOrientationPolicy::Exact => {
+            // The fit covers the run plus a margin (stage times never leave it; outside it the
+            // exact series is used).
+            let span_days = cfg.duration_s.max(0.0) / 86400.0 + 0.01;
+            EarthMode::Exact(NutationFit::new(time.jd_tt(0.0), span_days))
+        }
+    };
+    check_ellipsoid(cfg.earth.r_eq_m, cfg.earth.flattening_inv)
+        .map_err(|e| invalid_from(cfg, "earth.flattening_inv", e))?;
+    let need_ephem = cfg.gravity.sun.enabled || cfg.gravity.moon.enabled;
+    let ephem = match &cfg.ephemeris_dir {
+        // Only the records covering the run (with a day of margin for stages past the end):
+        // bit-identical to the whole file, and ~0.1 ms instead of tens of ms to load.
+        Some(dir) => Some(
+            De405::from_dir_span(
+                dir,
+                time.jd_tt(0.0).jd() - 1.0,
+                time.jd_tt(cfg.duration_s).jd() + 1.0,
+            )
+            .map_err(|e| SimError::Data {
+                path: dir.clone(),
+                source: Box::new(e),
+            })?,
+        ),
+        None if need_ephem => {
+            return Err(invalid(
+                cfg,
+                "ephemeris_dir",
+                "Sun or Moon gravity is on but no DE405 directory is given",
+            ))
+        }
+        None => None,
+    };
+    let env = Environment {
+        time,
+        earth,
+        polar,
+        ephem,
+        met: (cfg.atmosphere.model == AtmosphereModel::Met2).then_some(MetSettings {
+            f107: cfg.atmosphere.f107,
+            f107_avg: cfg.atmosphere.f107_avg,
+            ap: cfg.atmosphere.ap,
+        }),
+        r_eq_m: cfg.earth.r_eq_m,
+        flattening_inv: cfg.earth.flattening_inv,
+        prof: Profiler::default(),
+        t_ecef_cache: Cell::new(None),
+        np_cache: Cell::new(None),
+        sun_moon_cache: Cell::new(None),
+    };
+    if env.ephem.is_some() {
+        for t in [0.0, cfg.duration_s] {
+            env.sun_moon(t).map_err(|e| invalid_from(cfg, "time", e))?;
+        }
+    }
+    Ok(env)
+}
+
+/// A data file as the log metadata names it: its provenance when the caller gave one, else
+/// its file name (never the machine path, so two machines' logs agree).
+fn file_label<'a>(provenance: &'a str, path: &'a str) -> &'a str {
+    if !provenance.is_empty() {
+        return provenance;
+    }
+    std::path::Path::new(path)
+        .file_name()
+        .and_then(|n| n.to_str())
+        .unwrap_or(path)
+}
+
+/// The Earth field of the contract (point mass or spherical harmonics).
+fn earth_gravity(cfg: &ScenarioConfig) -> Result<EarthGravity, SimError> {
+    let field = match &cfg.gravity.field {
+        None => None,
+        Some(fc) => {
+            let gf = crate::cache::gravity_field(&fc.path).map_err(|e| SimError::Data {
+                path: fc.path.clone(),
+                source: Box::new(e),
+            })?;
+            let rel = |a: f64, b: f64| ((a - b) / b).abs();
+            if rel(gf.mu_m3ps2, cfg.gravity.mu_earth_m3ps2) > 1e-12
+                || rel(gf.r_ref_m, cfg.gravity.r_ref_m) > 1e-12
+            {
+                return Err(invalid(cfg, "gravity.mu_earth_m3ps2", format!(
+                    "field {} has mu {} m^3/s^2 and radius {} m; the scenario says {} and {}: they must agree",
+                    fc.name, gf.mu_m3ps2, gf.r_ref_m, cfg.gravity.mu_earth_m3ps2, cfg.gravity.r_ref_m)));
+            }
+            let sh = SphericalHarmonics::new(&gf, fc.degree, fc.order)
+                .map_err(|e| invalid_from(cfg, "gravity.field.degree", e))?;
+            let label = file_label(&fc.provenance, &fc.path).to_string();
+            Some((sh, fc.name.clone(), label, fc.degree, fc.order))
+        }
+    };
+    Ok(EarthGravity {
+        mu_m3ps2: cfg.gravity.mu_earth_m3ps2,
+        r_ref_m: cfg.gravity.r_ref_m,
+        field,
+    })
+}
+
+/// The integrator and where it stands.
+#[allow(clippy::large_enum_variant)] // one per run, never moved in the loop
+enum Propagator {
+    /// Fixed-step RK4: `n` steps done.
+    Rk4 {
+        dt: f64,
+        n: u64,
+        /// Steps between Earth-orientation refreshes (refresh policy).
+        refresh_every: Option<u64>,
+    },
+    /// Adaptive DOP853 restarted at every segment bound (force switches, Earth-orientation
+    /// refreshes); `seg` indexes the segment [bounds[seg], bounds[seg + 1]] in progress.
+    Dop853 {
+        settings: Dop853Settings<13>,
+        bounds: Vec<f64>,
+        seg: usize,
+        /// The running stepper of the segment and its held inputs (None: not started).
+        stepper: Option<(Dop853<13>, Held)>,
+    },
+}
+
+/// Per-component absolute tolerances of DOP853 from the contract's `atol` (read as metres):
+/// velocity scaled by 1e-3 1/s (orbital rate), quaternion by 1e-7 1/m (1 m at ~7000 km),
+/// body rate by 1e-10 1/(m s).
+fn dop853_atol(atol_m: f64) -> [f64; 13] {
+    let mut a = [0.0; 13];
+    for i in 0..3 {
+        a[i] = atol_m;
+        a[3 + i] = atol_m * 1e-3;
+        a[10 + i] = atol_m * 1e-10;
+    }
+    for i in 6..10 {
+        a[i] = atol_m * 1e-7;
+    }
+    a
+}
+
+/// A simulation of one resolved scenario that can be stepped: build it, advance it to a time,
+/// read its state and log rows there.
+pub struct Simulation {
+    cfg: ScenarioConfig,
+    policies: Policies,
+    preset: Option<PolicyPreset>,
+    dynamics: Dynamics,
+    wrenches: Vec<Wrench>,
+    seq_lvlh: EulerSequence,
+    seq_j2000: EulerSequence,
+    n_log: usize,
+    t_end: f64,
+    /// Times at which the quaternion is normalised under the at-restarts policy (RK4).
+    restarts: Vec<f64>,
+    prop: Propagator,
+    /// Current time [s] and the integrator's state there.
+    t: f64,
+    y: State,
+    /// First log time and highest geodetic altitude at which a logged-only MET density was
+    /// extrapolated above the model's top.
+    met_extrapolated: Option<(f64, f64)>,
+    log: Log,
+    /// Time spent in log rows [s] (profiled runs only).
+    log_s: f64,
+    stats: RunStats,
+    started: std::time::Instant,
+}
+
+/// Record the first failure of a derivative evaluation (the integrator sees NaN).
+fn eval_or_nan(
+    dynamics: &mut Dynamics,
+    failure: &mut Option<ModelError>,
+    t: f64,
+    y: &State,
+    held: &Held,
+) -> State {
+    match dynamics.eval(t, y, held) {
+        Ok((dy, _)) => dy,
+        Err(e) => {
+            failure.get_or_insert(e);
+            [f64::NAN; 13]
+        }
+    }
+}
+
+fn normalise_q(y: &mut State) {
+    let qn = quat_normalize([y[6], y[7], y[8], y[9]]);
+    y[6..10].copy_from_slice(&qn);
+}
+
+impl Simulation {
+    /// Build a simulation of a resolved scenario at t = 0: validate the contract, build the
+    /// environment, the models (by the policies) and the propagator.
+    pub fn new(cfg: &ScenarioConfig) -> Result<Self, SimError> {
+        Self::with_profile(cfg, false)
+    }
+
+    /// [`Simulation::new`] with optional per-model timings (reported by [`Simulation::finish`]).
+    pub fn with_profile(cfg: &ScenarioConfig, profile: bool) -> Result<Self, SimError> {
+        let (pol, preset) = cfg.resolved_policies();
+        let fixed_step = matches!(
+            cfg.integrator.method,
+            IntegratorMethod::Rk4 | IntegratorMethod::Rk4Parity
+        );
+        if !fixed_step && pol.drag_inputs == DragInputHold::StepStart {
+            return Err(invalid(
+                cfg,
+                "policies.drag_inputs",
+                "step_start holds the drag inputs over a fixed step's stages; dop853 has no fixed \
+                 steps: use each_evaluation (or integrator.method = rk4)",
+            ));
+        }
+        if !fixed_step && pol.quaternion_normalisation == QuaternionNormalisation::EveryStep {
+            return Err(invalid(
+                cfg,
+                "policies.quaternion_normalisation",
+                "every_step cannot act inside dop853's steps (dense output): use at_restarts",
+            ));
+        }
+        let mut env = build_environment(cfg, &pol)?;
+        env.prof.enabled = profile;
+        if cfg.gravity_gradient_torque && !cfg.gravity.gradient {
+            return Err(invalid(
+                cfg,
+                "gravity.gradient",
+                "the gravity-gradient torque needs the Earth gradient: set gravity.gradient = true",
+            ));
+        }
+        if !positive(cfg.gravity.mu_earth_m3ps2) {
+            return Err(invalid(cfg, "gravity.mu_earth_m3ps2", "must be positive"));
+        }
+        let earth = earth_gravity(cfg)?;
+        let mut perturbations: Vec<Box<dyn crate::models::AccelerationModel>> = Vec::new();
+        for (body, b) in [
+            (Body::Sun, &cfg.gravity.sun),
+            (Body::Moon, &cfg.gravity.moon),
+        ] {
+            if b.enabled {
+                perturbations.push(Box::new(ThirdBody {
+                    body,
+                    mu_m3ps2: b.mu_m3ps2,
+                    formula: pol.third_body,
+                }));
+            }
+        }
+        let mut forces: Vec<Box<dyn ForceModel>> = Vec::new();
+        if cfg.drag.enabled {
+            let density = match cfg.drag.constant_density_kgpm3 {
+                Some(rho) => DragDensity::Constant(rho),
+                None if cfg.atmosphere.model != AtmosphereModel::Met2 => {
+                    return Err(invalid(
+                        cfg,
+                        "drag.constant_density_kgpm3",
+                        "drag needs a constant density or atmosphere.model = \"met2\"",
+                    ))
+                }
+                None if pol.drag_inputs == DragInputHold::StepStart => DragDensity::MetHeld,
+                None => DragDensity::MetEachEval,
+            };
+            forces.push(Box::new(Drag {
+                density,
+                cd: cfg.drag.cd,
+                area_m2: cfg.drag.area_m2,
+                wind_omega_radps: cfg.drag.wind_omega_radps,
+            }));
+        }
+        forces.push(Box::new(Wrenches {
+            count: cfg.wrenches.len(),
+        }));
+        let mut torques: Vec<Box<dyn TorqueModel>> = Vec::new();
+        if cfg.gravity_gradient_torque {
+            torques.push(Box::new(GravityGradientTorque {
+                mu_earth_m3ps2: cfg.gravity.mu_earth_m3ps2,
+            }));
+        }
+        let m = &cfg.mass;
+        if !positive(m.mass_kg) {
+            return Err(invalid(cfg, "mass.mass_kg", "must be positive"));
+        }
+        let inertia_inv = inverse(&m.inertia_body_kgm2)
+            .ok_or_else(|| invalid(cfg, "mass.inertia_body_kgm2", "singular inertia tensor"))?;
+        let dt_log = cfg.log_interval_s;
+        if !positive(dt_log) || !(positive(cfg.duration_s) || cfg.duration_s == 0.0) {
+            return Err(invalid(
+                cfg,
+                "log_interval_s",
+                "log interval must be positive and duration non-negative",
+            ));
+        }
+        let n_log = (cfg.duration_s / dt_log).round() as usize;
+        if (n_log as f64 * dt_log - cfg.duration_s).abs() > 1e-9 * cfg.duration_s.max(1.0) {
+            return Err(invalid(
+                cfg,
+                "duration_s",
+                "must be a whole number of log intervals",
+            ));
+        }
+        let (t0, w0) = initial_attitude(cfg)?;
+        let q0 = quat_from_transform(&t0);
+        let (r, v) = (cfg.initial_state.r_j2000_m, cfg.initial_state.v_j2000_mps);
+        let y0 = [
+            r[0], r[1], r[2], v[0], v[1], v[2], q0[0], q0[1], q0[2], q0[3], w0[0], w0[1], w0[2],
+        ];
+        let need_earth_fixed =
+            earth.field.is_some() || forces.iter().any(|f| f.needs_earth_fixed());
+        let dynamics = Dynamics {
+            env,
+            earth: Box::new(earth),
+            perturbations,
+            forces,
+            torques,
+            mass: MassProperties {
+                mass_kg: m.mass_kg,
+                inertia: m.inertia_body_kgm2,
+                inertia_inv,
+                t_struct_to_body: m.t_struct_to_body,
+                t_body_struct: transpose(&m.t_struct_to_body),
+            },
+            rotation: cfg.rotation,
+            need_earth_fixed,
+            evaluations: 0,
+        };
+        let t_end = n_log as f64 * dt_log;
+        let seq_lvlh = seq(cfg, "euler_sequences.lvlh", &cfg.euler_sequences.lvlh)?;
+        let seq_j2000 = seq(cfg, "euler_sequences.j2000", &cfg.euler_sequences.j2000)?;
+        let (prop, restarts) = Self::propagator(cfg, &pol, preset, t_end)?;
+        Ok(Self {
+            cfg: cfg.clone(),
+            policies: pol,
+            preset,
+            dynamics,
+            wrenches: cfg.wrenches.clone(),
+            seq_lvlh,
+            seq_j2000,
+            n_log,
+            t_end,
+            restarts,
+            prop,
+            t: 0.0,
+            y: y0,
+            met_extrapolated: None,
+            log: Log::default(),
+            log_s: 0.0,
+            stats: RunStats::default(),
+            started: std::time::Instant::now(),
+        })
+    }
+
+    /// The integrator of the contract with its checks, and the restart times (force switches,
+    /// Earth-orientation refreshes) inside the run.
+    fn propagator(
+        cfg: &ScenarioConfig,
+        pol: &Policies,
+        preset: Option<PolicyPreset>,
+        t_end: f64,
+    ) -> Result<(Propagator, Vec<f64>), SimError> {
+        let refresh_key = if preset.is_some() {
+            "earth.rnp_update_interval_s"
+        } else {
+            "policies.earth_orientation.interval_s"
+        };
+        let refresh_s = match pol.earth_orientation {
+            EarthOrientationPolicy::Refresh { interval_s } => {
+                if !positive(interval_s) {
+                    return Err(invalid(cfg, refresh_key, "must be positive"));
+                }
+                Some(interval_s)
+            }
+            EarthOrientationPolicy::Exact => None,
+        };
+        let mut bounds: Vec<f64> = vec![0.0, t_end];
+        for w in &cfg.wrenches {
+            for tw in [w.t_on_s, w.t_off_s] {
+                if tw > 0.0 && tw < t_end {
+                    bounds.push(tw);
+                }
+            }
+        }
+        if let Some(dt_r) = refresh_s {
+            let mut k = 1u64;
+            while (k as f64) * dt_r < t_end {
+                bounds.push(k as f64 * dt_r);
+                k += 1;
+            }
+        }
+        bounds.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        bounds.dedup();
+        if bounds.len() < 2 {
+            bounds.push(t_end); // zero duration: one empty segment logs t = 0
+        }
+        let restarts = bounds[1..bounds.len() - 1].to_vec();
+        let ic = &cfg.integrator;
+        let prop = match ic.method {
+            IntegratorMethod::Rk4 | IntegratorMethod::Rk4Parity => {
+                let dt = ic.step_s;
+                if !positive(dt) {
+                    return Err(invalid(cfg, "integrator.step_s", "must be positive"));
+                }
+                let per_log = (cfg.log_interval_s / dt).round() as usize;
+                if per_log == 0
+                    || (per_log as f64 * dt - cfg.log_interval_s).abs() > 1e-12 * cfg.log_interval_s
+                {
+                    return Err(invalid(
+                        cfg,
+                        "integrator.step_s",
+                        "the log interval must be a whole number of steps",
+                    ));
+                }
+                for w in &cfg.wrenches {
+                    for (key, tw) in [("t_on_s", w.t_on_s), ("t_off_s", w.t_off_s)] {
+                        if ((tw / dt).round() * dt - tw).abs() > 1e-9 {
+                            return Err(invalid(
+                                cfg,
+                                &format!("wrenches[{}].{key}", w.name),
+                                format!(
+                                    "{} needs switching times on the step grid",
+                                    ic.method.name()
+                                ),
+                            ));
+                        }
+                    }
+                }
+                let refresh_every = match refresh_s {
+                    None => None,
+                    Some(dt_r) => {
+                        let k = (dt_r / dt).round() as u64;
+                        if k == 0 || (k as f64 * dt - dt_r).abs() > 1e-9 {
+                            return Err(invalid(
+                                cfg,
+                                refresh_key,
+                                "must be a positive whole number of steps",
+                            ));
+                        }
+                        Some(k)
+                    }
+                };
+                Propagator::Rk4 {
+                    dt,
+                    n: 0,
+                    refresh_every,
+                }
+            }
+            IntegratorMethod::Dop853 => {
+                if !positive(ic.rtol) || !positive(ic.atol) {
+                    return Err(invalid(
+                        cfg,
+                        "integrator.rtol",
+                        "dop853 needs positive rtol and atol",
+                    ));
+                }
+                Propagator::Dop853 {
+                    settings: Dop853Settings::<13> {
+                        rtol: ic.rtol,
+                        atol: ic.atol,
+                        h_init: ic.step_s.max(0.0),
+                        h_max: 0.0,
+                        max_steps: 50_000_000,
+                        atol_vec: Some(dop853_atol(ic.atol)),
+                    },
+                    bounds,
+                    seg: 0,
+                    stepper: None,
+                }
+            }
+        };
+        Ok((prop, restarts))
+    }
+
+    /// Current simulation time [s].
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// End of the scenario [s] (last log time).
+    pub fn t_end(&self) -> f64 {
+        self.t_end
+    }
+
+    /// The log times of the scenario: 0, dt, ..., duration.
+    pub fn log_times(&self) -> Vec<f64> {
+        (0..=self.n_log)
+            .map(|k| k as f64 * self.cfg.log_interval_s)
+            .collect()
+    }
+
+    /// The state at the current time as reported (log rows): r_j2000 [m], v_j2000 [m/s],
+    /// quaternion J2000->body (scalar first; normalised under the at-restarts policy), body
+    /// rate [rad/s].
+    pub fn state(&self) -> State {
+        let mut y = self.y;
+        if self.policies.quaternion_normalisation == QuaternionNormalisation::AtRestarts {
+            normalise_q(&mut y);
+        }
+        y
+    }
+
+    fn fail(&self, t_s: f64, source: impl Into<StepFailure>) -> SimError {
+        SimError::Integration {
+            scenario: self.cfg.id.clone(),
+            t_s,
+            source: source.into(),
+        }
+    }
+
+    /// The held quantities for a step (or segment) starting at `t` from state `y`: wrenches
+    /// active on [t_on, t_off), the drag density (constant, or MET at `t` under the step-start
+    /// hold) and the step-start wind.
+    fn held_at(&self, t: f64, y: &State) -> Result<Held, SimError> {
+        let mut h = Held::default();
+        for w in &self.wrenches {
+            if w.t_on_s <= t && t < w.t_off_s {
+                for i in 0..3 {
+                    h.f_wrench_struct[i] += w.force_struct_n[i];
+                    h.tau_wrench_struct[i] += w.torque_struct_nm[i];
+                }
+            }
+        }
+        if self.cfg.drag.enabled {
+            match self.cfg.drag.constant_density_kgpm3 {
+                Some(rho) => h.rho_drag = rho,
+                None if self.policies.drag_inputs == DragInputHold::StepStart => {
+                    let m = self
+                        .dynamics
+                        .env
+                        .met_at(t, [y[0], y[1], y[2]])
+                        .map_err(|e| self.fail(t, e))?;
+                    h.rho_drag = m.density_kgpm3;
+                    h.met_rho_temp = Some((m.density_kgpm3, m.temperature_k));
+                }
+                None => {}
+            }
+            // JEOD computes the wind with the density, once per step (SCENARIOS.md sec. 7).
+            if self.policies.drag_inputs == DragInputHold::StepStart {
+                let w = self.cfg.drag.wind_omega_radps;
+                h.wind_j2000 = Some([-w * y[1], w * y[0], 0.0]);
+            }
+        }
+        Ok(h)
+    }
+
+    /// Integrate from the current time to `t_s` (>= the current time, <= the end of the
+    /// scenario; on the step grid for RK4). Stepping to the log times reproduces the batch run
+    /// bit for bit; other stop times change the adaptive integrator's step sequence (its steps
+    /// land on requested times) within its tolerance.
+    pub fn advance_to(&mut self, t_s: f64) -> Result<(), SimError> {
+        if t_s.is_nan() || t_s < self.t || t_s > self.t_end {
+            return Err(SimError::Usage {
+                scenario: self.cfg.id.clone(),
+                reason: format!(
+                    "advance_to({t_s}): the time must lie in [{}, {}] s (current time to the \
+                     end of the scenario)",
+                    self.t, self.t_end
+                ),
+            });
+        }
+        match self.prop {
+            Propagator::Rk4 { .. } => self.advance_rk4(t_s)?,
+            Propagator::Dop853 { .. } => self.advance_dop853(t_s)?,
+        }
+        if !self.y.iter().all(|x| x.is_finite()) {
+            return Err(self.fail(self.t, StepFailure::NonFinite));
+        }
+        Ok(())
+    }
+
+    fn advance_rk4(&mut self, t_s: f64) -> Result<(), SimError> {
+        let Propagator::Rk4 {
+            dt,
+            n: n0,
+            refresh_every,
+        } = self.prop
+        else {
+            unreachable!()
+        };
+        let n_target = (t_s / dt).round() as u64;
+        if ((n_target as f64) * dt - t_s).abs() > 1e-9 * t_s.abs().max(1.0) {
+            return Err(SimError::Usage {
+                scenario: self.cfg.id.clone(),
+                reason: format!("advance_to({t_s}): RK4 stops on its step grid ({dt} s)"),
+            });
+        }
+        let every_step =
+            self.policies.quaternion_normalisation == QuaternionNormalisation::EveryStep;
+        let mut n = n0;
+        let mut failure = None;
+        while n < n_target {
+            let t = n as f64 * dt;
+            let held = self.held_at(t, &self.y)?;
+            let dynamics = &mut self.dynamics;
+            let mut sys = |tt: f64, yy: &State| eval_or_nan(dynamics, &mut failure, tt, yy, &held);
+            self.y = rk4_step(&mut sys, t, &self.y, dt);
+            if every_step {
+                normalise_q(&mut self.y);
+            }
+            self.stats.steps += 1;
+            n += 1;
+            if let Some(f) = failure.take() {
+                self.prop = Propagator::Rk4 {
+                    dt,
+                    n,
+                    refresh_every,
+                };
+                return Err(self.fail(t, f));
+            }
+            let t1 = n as f64 * dt;
+            // The refresh policy's low-rate job: P, N, EqEq refreshed at the start of the step
+            // (and before the log row) at every multiple of the interval.
+            if let Some(k) = refresh_every {
+                if n % k == 0 {
+                    self.dynamics.env.refresh_earth_orientation(t1);
+                }
+            }
+            if !every_step && self.restarts.contains(&t1) {
+                normalise_q(&mut self.y);
+            }
+        }
+        self.prop = Propagator::Rk4 {
+            dt,
+            n,
+            refresh_every,
+        };
+        self.t = n as f64 * dt;
+        Ok(())
+    }
+
+    fn advance_dop853(&mut self, t_s: f64) -> Result<(), SimError> {
+        loop {
+            let Propagator::Dop853 {
+                settings,
+                bounds,
+                seg,
+                stepper,
+            } = &mut self.prop
+            else {
+                unreachable!()
+            };
+            let (a, b) = (bounds[*seg], bounds[*seg + 1]);
+            let last = *seg + 2 == bounds.len();
+            if stepper.is_none() {
+                if t_s == a || a == b {
+                    return Ok(()); // at the segment start (or zero duration): nothing to do
+                }
+                let settings = *settings;
+                let held = self.held_at(a, &self.y)?;
+                let mut failure = None;
+                let dynamics = &mut self.dynamics;
+                let mut sys =
+                    |tt: f64, yy: &State| eval_or_nan(dynamics, &mut failure, tt, yy, &held);
+                let st = Dop853::new(&mut sys, a, &self.y, b, &settings);
+                if let Some(f) = failure {
+                    return Err(self.fail(a, f));
+                }
+                let st = st.map_err(|e| self.fail(a, e))?;
+                let Propagator::Dop853 { stepper, .. } = &mut self.prop else {
+                    unreachable!()
+                };
+                *stepper = Some((st, held));
+                continue;
+            }
+            let (st, held) = stepper.as_mut().expect("stepper started");
+            let mut failure = None;
+            let dynamics = &mut self.dynamics;
+            let mut sys = |tt: f64, yy: &State| eval_or_nan(dynamics, &mut failure, tt, yy, held);
+            let inside = t_s < b || (last && t_s <= b);
+            let res = if inside {
+                // Land the step on the requested time when the proposed step covers at least
+                // 3/4 of the distance to it (shortening wastes < 1/4 of a 12-evaluation step,
+                // less than the 3 evaluations of the dense output); otherwise step freely and
+                // interpolate.
+                (|| {
+                    while st.t() < t_s {
+                        let limit = if (t_s - st.t()) >= 0.75 * st.h_next().abs() {
+                            t_s
+                        } else {
+                            b
+                        };
+                        st.step(&mut sys, limit)?;
+                    }
+                    st.dense_at(&mut sys, t_s)
+                })()
+            } else {
+                st.step_to(&mut sys, b).map(|_| st.stats().y_end)
+            };
+            let t_fail = st.t();
+            if let Some(f) = failure {
+                return Err(self.fail(t_fail, f));
+            }
+            let y = res.map_err(|e| self.fail(t_fail, e))?;
+            if inside {
+                self.t = t_s;
+                self.y = y;
+                if last && t_s == b {
+                    // The end of the run gets its refresh too (the log row there uses it).
+                    self.refresh_if_due(b);
+                }
+                return Ok(());
+            }
+            // Segment done: restart at b (quaternion normalised, Earth orientation refreshed
+            // when b is a refresh time).
+            let Propagator::Dop853 { seg, stepper, .. } = &mut self.prop else {
+                unreachable!()
+            };
+            let (st, _) = stepper.take().expect("stepper started");
+            let s = st.stats();
+            self.stats.steps += s.steps;
+            self.stats.rejected_steps += s.rejected;
+            *seg += 1;
+            self.t = b;
+            self.y = y;
+            normalise_q(&mut self.y);
+            self.refresh_if_due(b);
+            if t_s == b {
+                return Ok(());
+            }
+        }
+    }
+
+    /// Under the refresh policy, refresh the Earth orientation at `t` when `t` is a multiple
+    /// of the interval (adaptive integrator: `t` is a segment bound).
+    fn refresh_if_due(&mut self, t: f64) {
+        if let EarthOrientationPolicy::Refresh { interval_s } = self.policies.earth_orientation {
+            if t > 0.0 && (t / interval_s).round() * interval_s == t {
+                self.dynamics.env.refresh_earth_orientation(t);
+            }
+        }
+    }
+
+    /// Form the log row of the current time (accelerations: those of the step starting here),
+    /// append it to the run's log and return it as (column, value) pairs.
+    pub fn log_row(&mut self) -> Result<Vec<(&str, f64)>, SimError> {
+        let t0 = self.dynamics.env.prof.start();
+        let res = self.log_row_untimed();
+        if let Some(t0) = t0 {
+            self.log_s += t0.elapsed().as_secs_f64();
+        }
+        res?;
+        let k = self.log.row - 1;
+        Ok(self
+            .log
+            .cols
+            .iter()
+            .map(|(name, v)| (name.as_str(), v[k]))
+            .collect())
+    }
+
+    fn log_row_untimed(&mut self) -> Result<(), SimError> {
+        let t = self.t;
+        let y = self.state();
+        let held = self.held_at(t, &y)?;
+        let evals = self.dynamics.evaluations;
+        let aux = self
+            .dynamics
+            .eval(t, &y, &held)
+            .map_err(|e| self.fail(t, e));
+        self.dynamics.evaluations = evals; // logging evaluations are not integration work
+        let (_, aux) = aux?;
+        let (r, v, q, w) = split(&y);
+        let t_j2000_body = quat_to_transform(q);
+        let t_lvlh_body = mat_mul(&t_j2000_body, &transpose(&lvlh_from_rv(r, v)));
+        let el = osculating_elements(self.cfg.gravity.mu_earth_m3ps2, r, v);
+        let log = &mut self.log;
+        log.start_row();
+        log.put("t_s", t);
+        log.put3("r_j2000", "_m", r);
+        log.put3("v_j2000", "_mps", v);
+        log.put3("a_j2000", "_mps2", aux.a_total_j2000);
+        log.put3("a_nongrav_j2000", "_mps2", aux.a_nongrav_j2000);
+        for (name, x) in ["sma_m", "ecc", "inc_rad", "raan_rad", "argp_rad", "ta_rad"]
+            .iter()
+            .zip(el)
+        {
+            log.put(name, x);
+        }
+        for (c, x) in ["s", "x", "y", "z"].iter().zip(q) {
+            log.put_fmt(|| format!("q_j2000_body_{c}"), x);
+        }
+        log.put_mat("T_j2000_body", &t_j2000_body);
+        let e_lvlh = matrix_to_euler(self.seq_lvlh, &t_lvlh_body);
+        let e_j2000 = matrix_to_euler(self.seq_j2000, &t_j2000_body);
+        for i in 0..3 {
+            log.put_fmt(|| format!("euler_lvlh_{}_rad", i + 1), e_lvlh[i]);
+        }
+        for i in 0..3 {
+            log.put_fmt(|| format!("euler_j2000_{}_rad", i + 1), e_j2000[i]);
+        }
+        log.put3("w_body", "_radps", w);
+        log.put3("wdot_body", "_radps2", aux.wdot_body);
+        log.put3("a_grav_earth_j2000", "_mps2", aux.a_grav_earth_j2000);
+        log.put3("a_grav_3body_j2000", "_mps2", aux.a_grav_3body_j2000);
+        log.put3("f_aero_struct", "_N", aux.f_aero_struct);
+        log.put3("tau_aero_struct", "_Nm", ZERO3);
+        log.put3("f_ext_struct", "_N", aux.f_ext_struct);
+        log.put3("tau_ext_struct", "_Nm", aux.tau_ext_struct);
+        log.put3("tau_gg_struct", "_Nm", aux.tau_gg_struct);
+        let env = &self.dynamics.env;
+        let eo = env.orientation(t);
+        let r_ecef = mat_vec(&eo.t_j2000_to_ecef, r);
+        log.put3("r_ecef", "_m", r_ecef);
+        let (lat, lon, alt) = geodetic_from_ecef(r_ecef, env.r_eq_m, env.flattening_inv);
+        log.put("alt_geodetic_m", alt);
+        log.put("lat_geodetic_rad", lat);
+        log.put("lon_rad", lon);
+        log.put_mat("P", &eo.p);
+        log.put_mat("N", &eo.n);
+        log.put_mat("R", &eo.r);
+        log.put_mat("T_j2000_to_ecef", &eo.t_j2000_to_ecef);
+        log.put("dpsi_rad", eo.dpsi);
+        log.put("deps_rad", eo.deps);
+        log.put("eqeq_rad", eo.eqeq);
+        log.put("gast_rad", eo.gast);
+        if let Ok(Some(sm)) = env.sun_moon(t) {
+            log.put3("r_sun_j2000", "_m", sm.r_sun);
+            log.put3("r_moon_j2000", "_m", sm.r_moon);
+        }
+        if env.met.is_some() {
+            // The drag's MET at this (t, r) when the step start or the evaluation formed it.
+            let (rho, temp) = match held.met_rho_temp.or(aux.met_rho_temp) {
+                Some(rt) => rt,
+                None => {
+                    let m = if self.cfg.drag.enabled {
+                        env.met_at(t, r)
+                    } else {
+                        env.met_logged_only(t, r)
+                    };
+                    let m = m.map_err(|e| SimError::Integration {
+                        scenario: self.cfg.id.clone(),
+                        t_s: t,
+                        source: e.into(),
+                    })?;
+                    (m.density_kgpm3, m.temperature_k)
+                }
+            };
+            if alt > MET_TOP_ALTITUDE_M {
+                let (t0, top) = self.met_extrapolated.unwrap_or((t, alt));
+                self.met_extrapolated = Some((t0, top.max(alt)));
+            }
+            log.put("rho_kgpm3", rho);
+            log.put("temp_K", temp);
+        }
+        log.end_row();
+        Ok(())
+    }
+
+    /// Work counters so far.
+    pub fn stats(&self) -> RunStats {
+        let mut s = self.stats.clone();
+        if let Propagator::Dop853 {
+            stepper: Some((st, _)),
+            ..
+        } = &self.prop
+        {
+            let st = st.stats();
+            s.steps += st.steps;
+            s.rejected_steps += st.rejected;
+        }
+        s.derivative_evaluations = self.dynamics.evaluations;
+        s
+    }
+
+    /// What the run uses, for the log metadata: every model's own description, the
+    /// environment's, the policies' and the integrator's.
+    pub fn describe(&self) -> Vec<Description> {
+        let cfg = &self.cfg;
+        let pol = &self.policies;
+        let mut m = self.dynamics.describe();
+        let has = |m: &Vec<Description>, k: &str| m.iter().any(|(kk, _)| kk == k);
+        for (k, body) in [
+            ("third_body_sun", Body::Sun),
+            ("third_body_moon", Body::Moon),
+        ] {
+            if !has(&m, k) {
+                m.push(ThirdBody::describe_body(body, None));
+            }
+        }
+        for k in ["drag", "gravity_gradient_torque"] {
+            if !has(&m, k) {
+                m.push((k.into(), "off".into()));
+            }
+        }
+        let mut put = |k: &str, v: String| m.push((k.to_string(), v));
+        put(
+            "ephemeris",
+            match &cfg.ephemeris_dir {
+                Some(d) => format!(
+                    "DE405 ({}), geocentric Sun and Moon at TT",
+                    file_label(&cfg.ephemeris_provenance, d)
+                ),
+                None => "none".into(),
+            },
+        );
+        put(
+            "earth_orientation",
+            match pol.earth_orientation {
+                EarthOrientationPolicy::Refresh { interval_s } => format!(
+                    "IAU-76/80 FK5, P N EqEq refreshed every {interval_s} s and at t = 0, GAST \
+                     (JEOD GMST) at every evaluation; polar motion {:?}",
+                    cfg.earth.polar_motion_rad
+                ),
+                EarthOrientationPolicy::Exact => format!(
+                    "IAU-76/80 FK5 exact at every evaluation; polar motion {:?}",
+                    cfg.earth.polar_motion_rad
+                ),
+            },
+        );
+        let qn = match pol.quaternion_normalisation {
+            QuaternionNormalisation::EveryStep => "quaternion normalised after each step",
+            QuaternionNormalisation::AtRestarts => {
+                "quaternion normalised at restarts and in logged states"
+            }
+        };
+        put(
+            "integrator",
+            match cfg.integrator.method {
+                IntegratorMethod::Rk4 | IntegratorMethod::Rk4Parity => format!(
+                    "{}: classical RK4, fixed step {} s, {qn}",
+                    cfg.integrator.method.name(),
+                    cfg.integrator.step_s
+                ),
+                IntegratorMethod::Dop853 => {
+                    format!(
+                    "dop853: rtol {:e}, atol {:e} m (v x1e-3/s, q x1e-7/m, w x1e-10/(m s)), steps \
+                     landing on log times (dense output where a step would shrink by more than \
+                     1/4), restarted at every wrench switch{}, {qn}",
+                    cfg.integrator.rtol,
+                    cfg.integrator.atol,
+                    if matches!(pol.earth_orientation, EarthOrientationPolicy::Refresh { .. }) {
+                        " and Earth-orientation refresh"
+                    } else {
+                        ""
+                    }
+                )
+                }
+            },
+        );
+        put(
+            "policies",
+            format!(
+                "{}earth_orientation {}, third_body {}, drag_inputs {}, quaternion_normalisation {}",
+                self.preset
+                    .map_or(String::new(), |p| format!("preset {}: ", p.name())),
+                match pol.earth_orientation {
+                    EarthOrientationPolicy::Exact => "exact".to_string(),
+                    EarthOrientationPolicy::Refresh { interval_s } =>
+                        format!("refresh every {interval_s} s"),
+                },
+                match pol.third_body {
+                    ThirdBodyFormula::Battin => "battin",
+                    ThirdBodyFormula::DirectMinusIndirect => "direct_minus_indirect",
+                },
+                match pol.drag_inputs {
+                    DragInputHold::EachEvaluation => "each_evaluation",
+                    DragInputHold::StepStart => "step_start",
+                },
+                match pol.quaternion_normalisation {
+                    QuaternionNormalisation::EveryStep => "every_step",
+                    QuaternionNormalisation::AtRestarts => "at_restarts",
+                }
+            ),
+        );
+        put(
+            "rotation",
+            if cfg.rotation {
+                "propagated (Euler equations, left quaternion)".into()
+            } else {
+                "held at the initial attitude".into()
+            },
+        );
+        put(
+            "atmosphere",
+            if cfg.atmosphere.model == AtmosphereModel::Met2 {
+                format!(
+                    "MET V2.0 (JEOD flavour), F10.7 {} avg {} Ap {}, geodetic inputs, UTC date; \
+                     logged every row; drag density {}",
+                    cfg.atmosphere.f107,
+                    cfg.atmosphere.f107_avg,
+                    cfg.atmosphere.ap,
+                    match pol.drag_inputs {
+                        DragInputHold::StepStart => "at step start, held over the stages",
+                        DragInputHold::EachEvaluation => "at every evaluation",
+                    }
+                )
+            } else {
+                "none".into()
+            },
+        );
+        put(
+            "log_accelerations",
+            "a_*, wdot, forces and torques at a log time t are those of the step starting at t \
+             (force active on [t, t + dt))"
+                .into(),
+        );
+        if let Some((t0, top)) = self.met_extrapolated {
+            put(
+                "atmosphere.extrapolated",
+                format!(
+                    "logged MET density and temperature are extrapolations above the model's \
+                     2500 km top from t = {t0} s on (highest altitude {:.0} km); drag is off",
+                    top / 1000.0
+                ),
+            );
+        }
+        m
+    }
+
+    /// The run's output: the log so far, constants, model descriptions and work counters.
+    pub fn finish(self) -> RunOutput {
+        let mut stats = self.stats();
+        let env = &self.dynamics.env;
+        if env.prof.enabled {
+            let total_s = self.started.elapsed().as_secs_f64();
+            let (sec, calls) = (env.prof.seconds.get(), env.prof.calls.get());
+            stats.profile = Some(ModelProfile {
+                total_s,
+                gravity_s: sec[0],
+                ephemeris_s: sec[1],
+                atmosphere_s: sec[2],
+                earth_orientation_s: sec[3],
+                rest_s: total_s - sec.iter().sum::<f64>(),
+                log_s: self.log_s,
+                gravity_calls: calls[0],
+                ephemeris_calls: calls[1],
+                atmosphere_calls: calls[2],
+                earth_orientation_calls: calls[3],
+            });
+        }
+        let constants = constants(&self.cfg);
+        let models = self.describe();
+        RunOutput {
+            columns: self.log.cols,
+            constants_start: constants.clone(),
+            constants_end: constants,
+            models,
+            stats,
+        }
+    }
+}
+
+/// Run one resolved scenario.
+pub fn run(cfg: &ScenarioConfig) -> Result<RunOutput, SimError> {
+    run_profiled(cfg, false)
+}
+
+/// Run one resolved scenario: a loop of [`Simulation::advance_to`] and
+/// [`Simulation::log_row`] over the log times. With `profile`, `stats.profile` holds per-model
+/// wall times and call counts (the clock is read around every model call, ~25 ns each: a
+/// profiled run is a little slower than [`run`], whose results it reproduces bit for bit).
+pub fn run_profiled(cfg: &ScenarioConfig, profile: bool) -> Result<RunOutput, SimError> {
+    let mut sim = Simulation::with_profile(cfg, profile)?;
+    sim.started = std::time::Instant::now();
+    for t in sim.log_times() {
+        sim.advance_to(t)?;
+        sim.log_row_untimed_profiled()?;
+    }
+    Ok(sim.finish())
+}
+
+impl Simulation {
+    /// [`Simulation::log_row`] without building the returned row (the batch loop).
+    fn log_row_untimed_profiled(&mut self) -> Result<(), SimError> {
+        let t0 = self.dynamics.env.prof.start();
+        let res = self.log_row_untimed();
+        if let Some(t0) = t0 {
+            self.log_s += t0.elapsed().as_secs_f64();
+        }
+        res
+    }
+}
+
+/// The constants of test case 1 from the models in use.
+fn constants(cfg: &ScenarioConfig) -> Vec<(String, f64)> {
+    let f = 1.0 / cfg.earth.flattening_inv;
+    vec![
+        ("mu_earth_m3ps2".into(), cfg.gravity.mu_earth_m3ps2),
+        ("r_eq_earth_m".into(), cfg.earth.r_eq_m),
+        ("flattening_inv_earth".into(), cfg.earth.flattening_inv),
+        ("r_pol_earth_m".into(), cfg.earth.r_eq_m * (1.0 - f)),
+        ("e2_earth".into(), f * (2.0 - f)),
+        ("omega_earth_radps".into(), cfg.earth.omega_radps),
+        ("mu_sun_m3ps2".into(), cfg.gravity.sun.mu_m3ps2),
+        ("mu_moon_m3ps2".into(), cfg.gravity.moon.mu_m3ps2),
+        ("r_ref_gravity_m".into(), cfg.gravity.r_ref_m),
+    ]
+}
