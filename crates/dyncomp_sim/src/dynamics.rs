@@ -11,7 +11,7 @@ use dyncomp_math::{add, scale, Mat3, Vec3, ZERO3};
 
 use crate::environment::Environment;
 use crate::models::{
-    AccelerationModel, Description, EvalInput, ForceKind, ForceModel, Held, TorqueModel,
+    sum_opt, AccelerationModel, Description, EvalInput, ForceModel, ForceSum, Held, TorqueModel,
 };
 use crate::ModelError;
 
@@ -46,16 +46,6 @@ pub struct Aux {
     pub tau_ext_struct: Vec3,
     /// MET (density [kg/m^3], temperature [K]) of this evaluation when drag evaluated it.
     pub met_rho_temp: Option<(f64, f64)>,
-}
-
-/// a + b where both exist, else the one that does.
-#[inline(always)]
-fn sum_opt(a: Option<Vec3>, b: Option<Vec3>) -> Option<Vec3> {
-    match (a, b) {
-        (Some(a), Some(b)) => Some(add(a, b)),
-        (a, None) => a,
-        (None, b) => b,
-    }
 }
 
 /// Mass properties of the vehicle.
@@ -114,31 +104,17 @@ impl Dynamics {
         for m in &self.perturbations {
             a_3body = add(a_3body, m.acceleration(&x, env)?);
         }
-        let (mut f_j2000, mut f_aero_struct, mut f_ext_struct) = (ZERO3, ZERO3, ZERO3);
-        // Torques are summed from the first one on (no added zero: the sign of a zero torque
-        // component stays that of its model).
-        let (mut tau_body, mut tau_ext_struct) = (None::<Vec3>, None::<Vec3>);
-        let mut met_rho_temp = None;
+        let mut forces = ForceSum::default();
         for m in &self.forces {
-            let f = m.force(&x, env)?;
-            f_j2000 = add(f_j2000, f.f_j2000);
-            f_ext_struct = add(f_ext_struct, f.f_struct);
-            tau_body = sum_opt(tau_body, f.tau_body);
-            tau_ext_struct = sum_opt(tau_ext_struct, f.tau_struct);
-            if m.kind() == ForceKind::Aero {
-                f_aero_struct = add(f_aero_struct, f.f_struct);
-            }
-            met_rho_temp = met_rho_temp.or(f.met_rho_temp);
+            m.add_to(&x, env, &mut forces)?;
         }
         let mut tau_gg_body = None;
         for m in &self.torques {
-            tau_gg_body = sum_opt(
-                tau_gg_body,
-                Some(m.torque_body(&x, env, &self.mass.inertia)?),
-            );
+            tau_gg_body = sum_opt(tau_gg_body, m.torque_body(&x, env, &self.mass.inertia)?);
         }
         let tau_gg_body = tau_gg_body.unwrap_or(ZERO3);
-        let tau_body = tau_body.unwrap_or(ZERO3);
+        let tau_body = forces.tau_body.unwrap_or(ZERO3);
+        let f_j2000 = forces.f_j2000;
         let a_nongrav = scale(1.0 / self.mass.mass_kg, f_j2000);
         let a_total = add(add(a_earth, a_3body), a_nongrav);
         let (qdot, wdot) = if self.rotation {
@@ -161,10 +137,10 @@ impl Dynamics {
             a_grav_3body_j2000: a_3body,
             wdot_body: wdot,
             tau_gg_struct: dyncomp_math::mat_vec(&self.mass.t_body_struct, tau_gg_body),
-            f_aero_struct,
-            f_ext_struct,
-            tau_ext_struct: tau_ext_struct.unwrap_or(ZERO3),
-            met_rho_temp,
+            f_aero_struct: forces.f_aero_struct,
+            f_ext_struct: forces.f_ext_struct,
+            tau_ext_struct: forces.tau_ext_struct.unwrap_or(ZERO3),
+            met_rho_temp: forces.met_rho_temp,
         };
         Ok((dy, aux))
     }

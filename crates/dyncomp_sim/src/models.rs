@@ -3,7 +3,8 @@
 //! describes itself: the log metadata's `models` entries are assembled from these descriptions.
 //!
 //! - [`AccelerationModel`]: gravitational accelerations (Earth field, third bodies), J2000.
-//! - [`ForceModel`]: non-gravitational forces and their torques (drag, scheduled wrenches).
+//! - [`ForceModel`]: non-gravitational forces and their torques (drag, scheduled wrenches),
+//!   added into the evaluation's [`ForceSum`] in place.
 //! - [`TorqueModel`]: torques without a force (gravity gradient).
 
 use dyncomp_dynamics::gravity_gradient_torque;
@@ -11,7 +12,7 @@ use dyncomp_gravity::{
     accel_point_mass, accel_third_body, accel_third_body_direct, gradient_point_mass,
     SphericalHarmonics,
 };
-use dyncomp_math::{mat_mul, mat_t_vec, mat_vec, norm, scale, sub, transpose, Mat3, Vec3};
+use dyncomp_math::{add, mat_mul, mat_t_vec, mat_vec, norm, scale, sub, transpose, Mat3, Vec3};
 
 use crate::config::ThirdBodyFormula;
 use crate::environment::{Environment, Slot};
@@ -28,6 +29,9 @@ pub struct Held {
     pub f_wrench_struct: Vec3,
     /// Sum of the scheduled torques active on the step, structural frame [N m].
     pub tau_wrench_struct: Vec3,
+    /// The same force and torque in body axes (`t_struct_to_body` applied once per step).
+    pub f_wrench_body: Vec3,
+    pub tau_wrench_body: Vec3,
     /// Density used by the drag law [kg/m^3] (0 when drag is off or evaluated per call).
     pub rho_drag: f64,
     /// Atmosphere wind at the step start (J2000) [m/s]; `None`: evaluated at every stage.
@@ -62,38 +66,46 @@ pub trait AccelerationModel: Send {
     fn acceleration(&self, x: &EvalInput, env: &Environment) -> Result<Vec3, ModelError>;
 }
 
-/// A non-gravitational force with its torque about the centre of mass.
+/// The running sums of the force models of one evaluation (each model adds its part).
 #[derive(Debug, Clone, Copy, Default)]
-pub struct Force {
-    /// Force fed to the translational dynamics, J2000 [N].
+pub struct ForceSum {
+    /// Forces fed to the translational dynamics, J2000 [N].
     pub f_j2000: Vec3,
-    /// The same force in the structural frame [N] (log).
-    pub f_struct: Vec3,
-    /// Torque fed to Euler's equations, body axes [N m] (None: the model has none).
+    /// All non-gravitational forces, structural frame [N] (log `f_ext_struct`).
+    pub f_ext_struct: Vec3,
+    /// Aerodynamic forces, structural frame [N] (log `f_aero_struct`).
+    pub f_aero_struct: Vec3,
+    /// Torques fed to Euler's equations, body axes [N m] (None: no model has one; summed from
+    /// the first one on, so the sign of a zero component stays that of its model).
     pub tau_body: Option<Vec3>,
-    /// The same torque in the structural frame [N m] (log).
-    pub tau_struct: Option<Vec3>,
+    /// The same torques in the structural frame [N m] (log `tau_ext_struct`).
+    pub tau_ext_struct: Option<Vec3>,
     /// MET (density, temperature) this evaluation formed, for the log row.
     pub met_rho_temp: Option<(f64, f64)>,
 }
 
-/// Which log column a force belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ForceKind {
-    /// `f_aero_struct` (and `f_ext_struct`).
-    Aero,
-    /// `f_ext_struct` / `tau_ext_struct` only.
-    Scheduled,
+/// a + b where both exist, else the one that does.
+#[inline(always)]
+pub fn sum_opt(a: Option<Vec3>, b: Vec3) -> Option<Vec3> {
+    Some(match a {
+        Some(a) => add(a, b),
+        None => b,
+    })
 }
 
-/// A non-gravitational force model.
+/// A non-gravitational force model (with the torque of the force about the centre of mass).
 pub trait ForceModel: Send {
     fn describe(&self) -> Vec<Description>;
-    fn kind(&self) -> ForceKind;
     fn needs_earth_fixed(&self) -> bool {
         false
     }
-    fn force(&self, x: &EvalInput, env: &Environment) -> Result<Force, ModelError>;
+    /// Add this model's force (and torque) to the evaluation's sums.
+    fn add_to(
+        &self,
+        x: &EvalInput,
+        env: &Environment,
+        sum: &mut ForceSum,
+    ) -> Result<(), ModelError>;
 }
 
 /// A torque without a force, body axes [N m].
@@ -251,37 +263,37 @@ impl ForceModel for Drag {
             ),
         )]
     }
-    fn kind(&self) -> ForceKind {
-        ForceKind::Aero
-    }
     fn needs_earth_fixed(&self) -> bool {
         self.density == DragDensity::MetEachEval
     }
     #[inline]
-    fn force(&self, x: &EvalInput, env: &Environment) -> Result<Force, ModelError> {
+    fn add_to(
+        &self,
+        x: &EvalInput,
+        env: &Environment,
+        sum: &mut ForceSum,
+    ) -> Result<(), ModelError> {
         let r = x.r_j2000;
         let w = self.wind_omega_radps;
         let wind = x.held.wind_j2000.unwrap_or([-w * r[1], w * r[0], 0.0]);
         let v_rel = sub(x.v_j2000, wind);
         let vm = norm(v_rel);
-        let mut met_rho_temp = None;
         let rho = match (self.density, x.t_j2000_to_ecef) {
             (DragDensity::MetEachEval, Some(t_ecef)) => {
                 let m = env.met_in_frame(x.t_s, t_ecef, r, false)?;
-                met_rho_temp = Some((m.density_kgpm3, m.temperature_k));
+                sum.met_rho_temp = sum
+                    .met_rho_temp
+                    .or(Some((m.density_kgpm3, m.temperature_k)));
                 m.density_kgpm3
             }
             _ => x.held.rho_drag,
         };
         let f_j2000 = scale(-0.5 * rho * vm * self.cd * self.area_m2, v_rel);
         let f_struct = mat_vec(x.t_body_struct, mat_vec(x.t_j2000_body, f_j2000));
-        Ok(Force {
-            f_j2000,
-            f_struct,
-            tau_body: None,
-            tau_struct: None,
-            met_rho_temp,
-        })
+        sum.f_j2000 = add(sum.f_j2000, f_j2000);
+        sum.f_ext_struct = add(sum.f_ext_struct, f_struct);
+        sum.f_aero_struct = add(sum.f_aero_struct, f_struct);
+        Ok(())
     }
 }
 
@@ -301,20 +313,19 @@ impl ForceModel for Wrenches {
             ),
         )]
     }
-    fn kind(&self) -> ForceKind {
-        ForceKind::Scheduled
-    }
     #[inline]
-    fn force(&self, x: &EvalInput, _env: &Environment) -> Result<Force, ModelError> {
+    fn add_to(
+        &self,
+        x: &EvalInput,
+        _env: &Environment,
+        sum: &mut ForceSum,
+    ) -> Result<(), ModelError> {
         let h = x.held;
-        let f_body = mat_vec(x.t_struct_to_body, h.f_wrench_struct);
-        Ok(Force {
-            f_j2000: mat_t_vec(x.t_j2000_body, f_body),
-            f_struct: h.f_wrench_struct,
-            tau_body: Some(mat_vec(x.t_struct_to_body, h.tau_wrench_struct)),
-            tau_struct: Some(h.tau_wrench_struct),
-            met_rho_temp: None,
-        })
+        sum.f_j2000 = add(sum.f_j2000, mat_t_vec(x.t_j2000_body, h.f_wrench_body));
+        sum.f_ext_struct = add(sum.f_ext_struct, h.f_wrench_struct);
+        sum.tau_body = sum_opt(sum.tau_body, h.tau_wrench_body);
+        sum.tau_ext_struct = sum_opt(sum.tau_ext_struct, h.tau_wrench_struct);
+        Ok(())
     }
 }
 

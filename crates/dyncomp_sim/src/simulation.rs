@@ -657,6 +657,9 @@ impl Simulation {
                 }
             }
         }
+        let t_struct_to_body = &self.dynamics.mass.t_struct_to_body;
+        h.f_wrench_body = mat_vec(t_struct_to_body, h.f_wrench_struct);
+        h.tau_wrench_body = mat_vec(t_struct_to_body, h.tau_wrench_struct);
         if self.cfg.drag.enabled {
             match self.cfg.drag.constant_density_kgpm3 {
                 Some(rho) => h.rho_drag = rho,
