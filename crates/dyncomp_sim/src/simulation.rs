@@ -230,8 +230,14 @@ fn earth_gravity(cfg: &ScenarioConfig) -> Result<EarthGravity, SimError> {
                     "field {} has mu {} m^3/s^2 and radius {} m; the scenario says {} and {}: they must agree",
                     fc.name, gf.mu_m3ps2, gf.r_ref_m, cfg.gravity.mu_earth_m3ps2, cfg.gravity.r_ref_m)));
             }
-            let sh = SphericalHarmonics::new(&gf, fc.degree, fc.order)
-                .map_err(|e| invalid_from(cfg, "gravity.field.degree", e))?;
+            let sh = SphericalHarmonics::new(&gf, fc.degree, fc.order).map_err(|e| match e {
+                // the file lacks a coefficient the truncation uses: bad data, not a setting
+                dyncomp_gravity::GravityError::Missing { .. } => SimError::Data {
+                    path: fc.path.clone(),
+                    source: Box::new(e),
+                },
+                _ => invalid_from(cfg, "gravity.field.degree", e),
+            })?;
             let label = file_label(&fc.provenance, &fc.path).to_string();
             Some((sh, fc.name.clone(), label, fc.degree, fc.order))
         }
