@@ -86,14 +86,28 @@ def test_unknown_mode():
 _RS_TYPE = re.compile(r"pub\s+(\w+)\s*:\s*([^,]+),")
 
 
+_CONFIG_RS = REPO / "crates" / "dyncomp_sim" / "src" / "config.rs"
+
+
 def _parse_config_rs() -> dict[str, dict[str, str]]:
-    text = (REPO / "crates" / "dyncomp_sim" / "src" / "config.rs").read_text()
+    text = _CONFIG_RS.read_text()
     structs: dict[str, dict[str, str]] = {}
     for m in re.finditer(r"pub struct (\w+)\s*\{(.*?)\n\}", text, re.S):
         body = "\n".join(line.split("//")[0] for line in m.group(2).splitlines())
         structs[m.group(1)] = {f: t.strip() for f, t in _RS_TYPE.findall(body)}
     assert "ScenarioConfig" in structs, "config.rs: ScenarioConfig not found"
     return structs
+
+
+def _serde_enums() -> set[str]:
+    """The contract's enums (serde strings; their values are checked by the JSON Schema,
+    tests/test_contract_schema.py)."""
+    return set(re.findall(r"pub enum (\w+)", _CONFIG_RS.read_text()))
+
+
+def _defaulted_fields() -> set[str]:
+    """Fields marked #[serde(default...)]: optional in the contract (e.g. `policies`)."""
+    return set(re.findall(r"#\[serde\(default[^\]]*\]\s*pub\s+(\w+)\s*:", _CONFIG_RS.read_text()))
 
 
 def _check_against(value, rs_type: str, structs, where: str, seen: set[str]) -> None:
@@ -118,7 +132,7 @@ def _check_against(value, rs_type: str, structs, where: str, seen: set[str]) -> 
         return
     if t in structs:
         assert isinstance(value, dict), f"{where}: expected object {t}"
-        fields = structs[t]
+        fields = {k: v for k, v in structs[t].items() if k in value or k not in _defaulted_fields()}
         assert set(value) == set(fields), (
             f"{where} ({t}): keys differ from config.rs: extra {sorted(set(value) - set(fields))}, "
             f"missing {sorted(set(fields) - set(value))}"
@@ -135,7 +149,7 @@ def _check_against(value, rs_type: str, structs, where: str, seen: set[str]) -> 
             assert value >= 0
     elif t == "bool":
         assert isinstance(value, bool), f"{where}: {value!r} not bool"
-    elif t == "String":
+    elif t == "String" or t in _serde_enums():
         assert isinstance(value, str), f"{where}: {value!r} not String"
     else:
         raise AssertionError(f"{where}: unhandled config.rs type {t}")
@@ -150,8 +164,17 @@ def test_engine_config_has_exactly_the_config_rs_structure():
             cfg = load_scenario(sid).to_engine_config(mode)
             _check_against(cfg, "ScenarioConfig", structs, sid, seen)
     print("struct types exercised:", sorted(s for s in seen if "=" not in s))
-    # every struct of the contract was exercised (FieldConfig and Wrench included)
-    assert set(structs) <= seen
+    # every struct reachable through required fields was exercised (FieldConfig and Wrench
+    # included); `Policies` sits behind the optional `policies` (tests/test_stepping.py runs it)
+    reachable, todo = set(), ["ScenarioConfig"]
+    while todo:
+        t = todo.pop()
+        reachable.add(t)
+        for f, ft in structs[t].items():
+            inner = re.sub(r"^(Option|Vec)<|>$|^\[|;.*\]$", "", ft.replace(" ", ""))
+            if inner in structs and inner not in reachable and f not in _defaulted_fields():
+                todo.append(inner)
+    assert reachable <= seen
 
 
 def test_engine_config_modes_and_units():
