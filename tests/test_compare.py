@@ -401,7 +401,8 @@ def test_attitude_from_logged_euler_and_consistency_note():
 
 
 def test_result_json_is_strict():
-    """to_dict() must be strict JSON (no NaN), also with rows lacking data."""
+    """to_dict() must be strict JSON (no NaN token), also with rows lacking data: a row
+    without data is the string "nan" (as every non-finite number in dyncomp's JSON)."""
     a = kepler_log(GRID[:10], "RUN_7A", rnp=False)
     b = kepler_log(GRID[:10], "RUN_7A", rnp=False)
     b.meta["import"] = {"unset_at_t0": {"time_s": 0.0, "columns": list(b.columns)[1:4]}}
@@ -409,4 +410,4 @@ def test_result_json_is_strict():
     text = json.dumps(res.to_dict(), allow_nan=False)
     by = {r.id: r for r in res.results}
     assert by["pos_j2000"].details["rows_without_data"] == 1
-    assert '"series": [null' in text
+    assert '"series": ["nan"' in text

@@ -145,14 +145,9 @@ def _cmd_data(args: argparse.Namespace) -> int:
 
 
 def _cmd_suite(args: argparse.Namespace) -> int:
-    from dyncomp.data import data_dir
     from dyncomp.suite import suite_main
 
-    if args.no_jeod and args.jeod_dir:
-        raise DyncompInputError("--no-jeod and --jeod-dir exclude each other")
-    # JEOD's rows ship with the package and are compared by default
-    jeod_dir = None if args.no_jeod else (args.jeod_dir or str(data_dir() / "jeod"))
-    return suite_main(args.out, args.scenarios, jeod_dir)
+    return suite_main(args.out, args.scenarios, args.jeod_dir, jeod=not args.no_jeod)
 
 
 def _cmd_peers_setup(args: argparse.Namespace) -> int:
@@ -241,13 +236,16 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("suite", help="run the whole suite on the reference federate and report")
     s.add_argument("--out", default="dyncomp-out", help="output folder (default: dyncomp-out)")
     s.add_argument("--scenarios", nargs="+", help="only these scenarios")
-    s.add_argument(
+    jeod = s.add_mutually_exclusive_group()
+    jeod.add_argument(
         "--jeod-dir",
-        help="folder of JEOD ASCII logs (<RUN>_log_state_ASCII.csv) to compare against "
-        "(default: JEOD's rows that ship with dyncomp)",
+        help="compare against the JEOD ASCII logs (<RUN>_log_state_ASCII.csv) of this folder "
+        "instead of the JEOD rows that ship with dyncomp",
     )
-    s.add_argument(
-        "--no-jeod", action="store_true", help="do not compare against JEOD's logged rows"
+    jeod.add_argument(
+        "--no-jeod",
+        action="store_true",
+        help="do not compare against JEOD's rows (by default the suite does)",
     )
     s.set_defaults(func=_cmd_suite)
 

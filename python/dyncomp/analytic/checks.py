@@ -3,8 +3,9 @@ must have on their own, each measured against an expectation computed here indep
 the engine (Kepler's equation, rigid-body kinematics, the libration theory of
 :mod:`dyncomp.analytic.libration`).
 
-Every check returns :class:`CheckResult`\\ s. A check with a tolerance is a pass check
-(PASS / FAIL on |value - expected| <= tolerance); one without is informational (INFO).
+Every check returns :class:`~dyncomp.results.Finding`\\ s (``origin = "check"``). A check with
+a tolerance is a pass check (PASS / FAIL on |value - expected| <= tolerance); one without is
+informational (INFO).
 :func:`run_checks` runs every check whose scenarios are among the logs given. The choices and
 the justification of each tolerance are in docs/models/analytic_checks.md.
 """
@@ -13,8 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
-from typing import Any
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -22,8 +22,9 @@ from dyncomp.analytic import libration as lib
 from dyncomp.analytic.kepler import KeplerOrbit, osculating_elements, propagate
 from dyncomp.compare.rotations import lvlh_matrix, rotation_angle
 from dyncomp.logio import FederateLog
+from dyncomp.results import Finding, Verdict
 
-PASS, FAIL, INFO = "PASS", "FAIL", "INFO"
+PASS, FAIL, INFO = Verdict.PASS, Verdict.FAIL, Verdict.INFO
 
 #: TC5: the paper's position tolerance [m]
 TC5_TOL_M = 1e-3
@@ -51,80 +52,8 @@ TC6_IDEAL = {
 }
 
 
-@dataclass
-class CheckResult:
-    """One analytic check on one federate's log(s)."""
-
-    id: str
-    scenarios: tuple[str, ...]
-    federate: str
-    description: str
-    value: float | None
-    expected: float | None
-    tolerance: float | None
-    unit: str
-    status: str
-    details: dict[str, Any] = field(default_factory=dict)
-    times_s: np.ndarray | None = None
-    series: dict[str, np.ndarray] | None = None
-
-    @property
-    def scenario(self) -> str:
-        return "+".join(self.scenarios)
-
-    @property
-    def passed(self) -> bool:
-        return self.status != FAIL
-
-    @property
-    def is_pass_check(self) -> bool:
-        return self.tolerance is not None
-
-    @property
-    def error(self) -> float | None:
-        if self.value is None or self.expected is None:
-            return None
-        return abs(self.value - self.expected)
-
-    def to_dict(self, with_series: bool = False) -> dict[str, Any]:
-        d = {
-            "id": self.id,
-            "scenarios": list(self.scenarios),
-            "federate": self.federate,
-            "description": self.description,
-            "value": _num(self.value),
-            "expected": _num(self.expected),
-            "tolerance": _num(self.tolerance),
-            "error": _num(self.error),
-            "unit": self.unit,
-            "status": self.status,
-            "details": {k: _jsonable(v) for k, v in self.details.items()},
-        }
-        if with_series and self.times_s is not None and self.series:
-            d["times_s"] = _jsonable(self.times_s)
-            d["series"] = {k: _jsonable(v) for k, v in self.series.items()}
-        return d
-
-
-def _num(x):
-    if x is None:
-        return None
-    x = float(x)
-    return x if math.isfinite(x) else str(x)
-
-
-def _jsonable(x):
-    if isinstance(x, np.ndarray):
-        return [_num(v) for v in x.ravel()]
-    if isinstance(x, (float, np.floating)):
-        return _num(x)
-    if isinstance(x, (np.integer,)):
-        return int(x)
-    if isinstance(x, dict):
-        return {k: _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
-    return x
+#: one analytic check's result: a :class:`~dyncomp.results.Finding` with ``origin = "check"``
+CheckResult = Finding
 
 
 def make_result(
@@ -138,29 +67,31 @@ def make_result(
     unit: str,
     details: dict | None = None,
     times_s: np.ndarray | None = None,
-    series: dict | None = None,
-) -> CheckResult:
-    """A CheckResult with its status: INFO without a tolerance, else PASS iff the value is
-    finite and |value - expected| <= tolerance."""
+    traces: dict | None = None,
+) -> Finding:
+    """A check's finding with its verdict: INFO without a tolerance, else PASS iff the value
+    is finite and |value - expected| <= tolerance."""
     if tolerance is None:
         status = INFO
     elif value is None or expected is None or not math.isfinite(value):
         status = FAIL
     else:
         status = PASS if abs(value - expected) <= tolerance else FAIL
-    return CheckResult(
-        id,
-        tuple(scenarios),
-        federate,
-        description,
-        None if value is None else float(value),
-        None if expected is None else float(expected),
-        tolerance,
-        unit,
-        status,
-        details or {},
-        times_s,
-        series,
+    return Finding(
+        id=id,
+        description=description,
+        verdict=status,
+        unit=unit,
+        value=None if value is None else float(value),
+        expected=None if expected is None else float(expected),
+        tolerance=tolerance,
+        binding=tolerance is not None,
+        origin="check",
+        scenarios=tuple(scenarios),
+        federate=federate,
+        details=details or {},
+        times_s=times_s,
+        traces=dict(traces or {}),
     )
 
 

@@ -9,13 +9,18 @@ from dyncomp.compare.engine import (
     CriterionResult,
     compare_logs,
 )
+from dyncomp.results import Comparison, Finding, ResultSet, Verdict
 
 __all__ = [
     "FAIL",
     "INFO",
     "NOT_COMPARABLE",
     "PASS",
+    "Comparison",
     "ComparisonResult",
     "CriterionResult",
+    "Finding",
+    "ResultSet",
+    "Verdict",
     "compare_logs",
 ]

@@ -1,4 +1,5 @@
-"""The comparison engine: two federate logs + a criteria set -> :class:`ComparisonResult`.
+"""The comparison engine: two federate logs + a criteria set -> a
+:class:`~dyncomp.results.Comparison` of :class:`~dyncomp.results.Finding`\\ s.
 
 Verdict rules (docs/comparison.md):
 
@@ -6,6 +7,8 @@ Verdict rules (docs/comparison.md):
   tolerance, FAIL otherwise;
 * a pass criterion that cannot be evaluated (column missing in A or B, no common times, ...)
   is NOT_COMPARABLE: the comparison is then INCOMPLETE — it has not passed (exit code 1);
+* a difference that overflows to inf (a value near 1e308 in one log) is a difference beyond
+  every tolerance: FAIL (value inf, the rows named in the reason); NaN is a row without data;
 * "info" criteria (the paper's "also compare" items) are reported (status INFO, or
   NOT_COMPARABLE with the reason) and never affect the verdict;
 * status: FAIL if any pass criterion fails, else INCOMPLETE if any is not comparable, else
@@ -25,9 +28,7 @@ Verdict rules (docs/comparison.md):
 from __future__ import annotations
 
 import datetime as _dt
-import math
 import re
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -49,6 +50,7 @@ from dyncomp.compare.metrics import (
     attitude_consistency,
 )
 from dyncomp.logio import FederateLog
+from dyncomp.results import Comparison, Finding, Verdict
 
 #: a log whose quaternion and matrix disagree by more than this gets a note [rad]
 ATTITUDE_CONSISTENCY_RAD = 1e-9
@@ -59,163 +61,35 @@ TIME_REFERENCE_TOL_S = 1e-9
 #: times closer than this are the same log time [s] (as the alignment's)
 _T_TOL_S = 1e-9
 
-PASS, FAIL, NOT_COMPARABLE, INFO = "PASS", "FAIL", "NOT_COMPARABLE", "INFO"
+PASS, FAIL, NOT_COMPARABLE, INFO = (
+    Verdict.PASS,
+    Verdict.FAIL,
+    Verdict.NOT_COMPARABLE,
+    Verdict.INFO,
+)
+
+#: the result of one criterion and of one comparison (the records of :mod:`dyncomp.results`)
+CriterionResult = Finding
+ComparisonResult = Comparison
 
 
-@dataclass
-class CriterionResult:
-    """One criterion evaluated; values in SI (``*_si``) and in the criterion's unit."""
-
-    criterion: Criterion
-    status: str
-    value_si: float | None = None
-    t_of_max_s: float | None = None
-    reason: str = ""
-    details: dict[str, Any] = field(default_factory=dict)
-    times_s: np.ndarray = field(default_factory=lambda: np.empty(0))
-    series_si: np.ndarray = field(default_factory=lambda: np.empty(0))
-
-    @property
-    def id(self) -> str:
-        return self.criterion.id
-
-    @property
-    def description(self) -> str:
-        return self.criterion.description
-
-    @property
-    def unit(self) -> str:
-        return self.criterion.unit
-
-    @property
-    def tolerance(self) -> float | None:
-        return self.criterion.tolerance
-
-    @property
-    def value(self) -> float | None:
-        """Maximum difference in the criterion's unit."""
-        return None if self.value_si is None else self.value_si / UNITS[self.unit]
-
-    @property
-    def series(self) -> np.ndarray:
-        """Difference time series in the criterion's unit."""
-        return self.series_si / UNITS[self.unit]
-
-    @property
-    def margin(self) -> float | None:
-        """tolerance / value (> 1 passes; inf for a zero difference)."""
-        if self.tolerance is None or self.value is None:
-            return None
-        return math.inf if self.value == 0 else self.tolerance / self.value
-
-    def to_dict(self, with_series: bool = True) -> dict[str, Any]:
-        c = self.criterion
-        d: dict[str, Any] = {
-            "id": c.id,
-            "description": c.description,
-            "quantity": c.quantity,
-            "kind": c.kind,
-            "unit": c.unit,
-            "tolerance": c.tolerance,
-            "status": self.status,
-            "value": self.value,
-            "t_of_max_s": self.t_of_max_s,
-            "margin": _finite_or_str(self.margin),
-            "reason": self.reason,
-            "details": _jsonable(self.details),
-        }
-        if with_series:
-            d["times_s"] = self.times_s.tolist()
-            d["series"] = [None if not np.isfinite(v) else float(v) for v in self.series]
-        return d
-
-
-def _finite_or_str(x):
-    """JSON-safe number: finite as is, ±inf as "inf"/"-inf", NaN as None."""
-    if x is None or math.isnan(x):
-        return None
-    return x if math.isfinite(x) else ("inf" if x > 0 else "-inf")
-
-
-def _jsonable(x):
-    if isinstance(x, dict):
-        return {str(k): _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return [_jsonable(v) for v in x.tolist()]
-    if isinstance(x, (np.floating, float)):
-        return _finite_or_str(float(x))
-    if isinstance(x, np.integer):
-        return int(x)
-    return x
-
-
-@dataclass
-class ComparisonResult:
-    scenario: str
-    criteria_set: str
-    title: str
-    label_a: str
-    label_b: str
-    alignment: dict[str, Any]
-    results: list[CriterionResult]
-    notes: list[str] = field(default_factory=list)
-
-    @property
-    def pass_results(self) -> list[CriterionResult]:
-        return [r for r in self.results if r.criterion.kind == "pass"]
-
-    @property
-    def failed(self) -> bool:
-        return any(r.status == FAIL for r in self.pass_results)
-
-    @property
-    def complete(self) -> bool:
-        return all(r.status != NOT_COMPARABLE for r in self.pass_results)
-
-    @property
-    def passed(self) -> bool:
-        return bool(self.pass_results) and not self.failed and self.complete
-
-    @property
-    def status(self) -> str:
-        if self.failed:
-            return "FAIL"
-        if not self.complete or not self.pass_results:
-            return "INCOMPLETE"
-        return "PASS"
-
-    def exit_code(self) -> int:
-        """0: every pass criterion passed; 1: one failed or could not be evaluated."""
-        return 0 if self.passed else 1
-
-    def summary_line(self) -> str:
-        n = len(self.pass_results)
-        k = sum(r.status == PASS for r in self.pass_results)
-        nc = [r.id for r in self.pass_results if r.status == NOT_COMPARABLE]
-        fl = [r.id for r in self.pass_results if r.status == FAIL]
-        s = f"{self.status}: {self.scenario} [{self.criteria_set}] {k}/{n} pass criteria passed"
-        if fl:
-            s += f"; FAILED: {', '.join(fl)}"
-        if nc:
-            s += f"; INCOMPLETE, not comparable: {', '.join(nc)}"
-        return s
-
-    def to_dict(self, with_series: bool = True) -> dict[str, Any]:
-        return {
-            "scenario": self.scenario,
-            "criteria_set": self.criteria_set,
-            "title": self.title,
-            "a": self.label_a,
-            "b": self.label_b,
-            "status": self.status,
-            "passed": self.passed,
-            "exit_code": self.exit_code(),
-            "alignment": _jsonable(self.alignment),
-            "notes": list(self.notes),
-            "criteria": [r.to_dict(with_series) for r in self.results],
-        }
+def _finding(crit: Criterion, verdict: Verdict, value_si: float | None = None, **kw) -> Finding:
+    """A criterion's finding, with the value (SI in, the criterion's unit out)."""
+    scale = UNITS[crit.unit]
+    series = kw.pop("series_si", None)
+    return Finding(
+        id=crit.id,
+        description=crit.description,
+        verdict=verdict,
+        unit=crit.unit,
+        value=None if value_si is None else value_si / scale,
+        tolerance=crit.tolerance,
+        binding=crit.kind == "pass",
+        origin="criterion",
+        quantity=crit.quantity,
+        series=None if series is None else np.asarray(series, dtype=float) / scale,
+        **kw,
+    )
 
 
 def _unset(log: FederateLog) -> set[str]:
@@ -345,7 +219,7 @@ def _coverage(
     return None, notes
 
 
-def compare_logs(a: FederateLog, b: FederateLog, criteria: str = "AUTO") -> ComparisonResult:
+def compare_logs(a: FederateLog, b: FederateLog, criteria: str = "AUTO") -> Comparison:
     """Compare log A with log B under a criteria set ("AUTO", "TC2", ..., "FULL")."""
     cs, scenario, notes = _resolve(a, b, criteria)
     ca, cb, info = align(a, b, _unset(a), _unset(b))
@@ -379,69 +253,83 @@ def compare_logs(a: FederateLog, b: FederateLog, criteria: str = "AUTO") -> Comp
     if uncovered is not None:
         notes.append(f"INCOMPLETE: {uncovered}")
         for r in results:
-            if r.criterion.quantity not in META_METRICS and r.status != NOT_COMPARABLE:
-                r.status, r.reason = NOT_COMPARABLE, uncovered
+            if r.quantity not in META_METRICS and r.verdict != NOT_COMPARABLE:
+                r.verdict, r.reason = NOT_COMPARABLE, uncovered
     time_refs = time_reference_differences(a.meta, b.meta)
     if time_refs:
         why = "time references differ: " + "; ".join(time_refs)
         notes.append(f"NOT COMPARABLE: {why}")
         for r in results:
-            r.status, r.reason = NOT_COMPARABLE, why
-    return ComparisonResult(
+            r.verdict, r.reason = NOT_COMPARABLE, why
+    return Comparison(
         scenario=scenario,
         criteria_set=cs.id,
         title=cs.title,
         label_a=a.label,
         label_b=b.label,
         alignment=info,
-        results=results,
+        findings=results,
         notes=notes,
     )
 
 
-def _evaluate(crit, ca, cb, a: FederateLog, b: FederateLog, info) -> CriterionResult:
+def _evaluate(crit, ca, cb, a: FederateLog, b: FederateLog, info) -> Finding:
     tol = crit.tolerance_si
     if crit.quantity in META_METRICS:
         try:
             value, det = META_METRICS[crit.quantity](a.meta, b.meta)
         except NotComparable as e:
-            return CriterionResult(crit, NOT_COMPARABLE, reason=str(e))
-        return CriterionResult(crit, _status(crit, value, tol), value_si=value, details=det)
+            return _finding(crit, NOT_COMPARABLE, reason=str(e))
+        return _finding(crit, _status(crit, value, tol), value, details=det)
     fn = METRICS.get(crit.quantity)
     if fn is None:
-        return CriterionResult(
+        return _finding(
             crit, NOT_COMPARABLE, reason=f"quantity {crit.quantity!r} unknown to the engine"
         )
     if ca is None:
-        return CriterionResult(crit, NOT_COMPARABLE, reason=info.get("reason", "no common times"))
+        return _finding(crit, NOT_COMPARABLE, reason=info.get("reason", "no common times"))
     try:
-        series, det = fn(ca, cb, a.meta, b.meta)
+        # a difference may overflow (e.g. a value of 1e307 against 7e6): it is then +inf, a
+        # difference beyond any tolerance, reported as such (no RuntimeWarning on stderr)
+        with np.errstate(over="ignore", invalid="ignore"):
+            series, det = fn(ca, cb, a.meta, b.meta)
     except NotComparable as e:
-        return CriterionResult(crit, NOT_COMPARABLE, reason=str(e))
+        return _finding(crit, NOT_COMPARABLE, reason=str(e))
+    series = np.asarray(series, dtype=float)
     t = ca["t_s"]
-    valid = np.isfinite(series)
+    # NaN: a row without data in one of the logs; +-inf is data (an overflowing difference)
+    valid = ~np.isnan(series)
     if not valid.any():
-        return CriterionResult(
+        return _finding(
             crit, NOT_COMPARABLE, reason="no common row with data in both logs", details=det
         )
     if not valid.all():
         det["rows_without_data"] = int((~valid).sum())
     k = int(np.nanargmax(series))
     value = float(series[k])
+    reason = ""
+    if np.isinf(series).any():
+        n_inf = int(np.isinf(series).sum())
+        reason = (
+            f"the difference overflows (inf) on {n_inf} row(s), first at t = "
+            f"{float(t[np.flatnonzero(np.isinf(series))[0]]):g} s"
+        )
+        det["rows_overflowing"] = n_inf
     if info.get("method") == "interpolated":
         det["interpolated"] = info["interpolated"]
-    return CriterionResult(
+    return _finding(
         crit,
         _status(crit, value, tol),
-        value_si=value,
+        value,
         t_of_max_s=float(t[k]),
+        reason=reason,
         details=det,
         times_s=t.copy(),
-        series_si=np.asarray(series, dtype=float),
+        series_si=series,
     )
 
 
-def _status(crit: Criterion, value: float, tol: float | None) -> str:
+def _status(crit: Criterion, value: float, tol: float | None) -> Verdict:
     if crit.kind == "info":
         return INFO
     assert tol is not None
