@@ -46,20 +46,23 @@ def main_compare(argv: list[str]) -> int:
 
         print(f"dyncomp compare: error: {os_error_line(e)}", file=sys.stderr)
         return 2
-    print(format_table([result]))
+    from dyncomp.results import ResultSet
+
+    rs = ResultSet([result], title=f"dyncomp compare {result.scenario}")
+    print(format_table(rs))
     try:
         if args.json:
-            write_json([result], args.json)
+            write_json(rs, args.json)
         if args.junit:
-            write_junit([result], args.junit)
+            write_junit(rs, args.junit)
         if args.html:
-            write_html([result], args.html, title=f"dyncomp compare {result.scenario}")
+            write_html(rs, args.html)
     except OSError as e:
         from dyncomp.cli import os_error_line
 
         print(f"dyncomp compare: error writing report: {os_error_line(e)}", file=sys.stderr)
         return 2
-    return result.exit_code()
+    return rs.exit_code()
 
 
 if __name__ == "__main__":  # pragma: no cover
