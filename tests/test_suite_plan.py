@@ -121,3 +121,44 @@ def test_imports_run_before_the_simulations_and_a_stale_plan_is_refused(tmp_path
     ex = S.execute(stale)
     assert len(ex.failures) == 3 and all("changed since the plan" in f.message for f in ex.failures)
     assert {f.exit_code for f in ex.failures} == {2}
+
+
+def test_peer_logs_folder_compares_with_an_earlier_suite(tmp_path: Path, capsys):
+    """--peer-logs DIR: a folder of interchange logs is one more peer source. Against the logs
+    of an earlier suite of the same version every difference is exactly zero; a folder that does
+    not exist is exit 2 before anything runs."""
+    from dyncomp.cli import main
+
+    first = tmp_path / "first"
+    assert main(["suite", "--out", str(first), "--scenarios", "RUN_2", "--no-jeod"]) == 0
+    second = tmp_path / "second"
+    code = main(
+        [
+            *("suite", "--out", str(second), "--scenarios", "RUN_2", "--no-jeod"),
+            *("--peer-logs", str(first / "logs")),
+        ]
+    )
+    out = capsys.readouterr().out
+    print(out[-1500:])
+    assert code == 0
+    doc = json.loads((second / "summary.json").read_text())
+    peers = [c for c in doc["scenarios"]["RUN_2"] if c["peer"]]
+    got = sorted((c["a"], c["b"].split(" (")[0]) for c in peers)
+    assert got == sorted(
+        (a, b)
+        for a in ("dyncomp-reference", "dyncomp-reference-parity")
+        for b in ("analytic-kepler", "dyncomp-reference", "dyncomp-reference-parity")
+    )
+    same = [c for c in peers if c["a"] == c["b"].split(" (")[0]]
+    for c in same:
+        vals = [x["value"] for x in c["criteria"] if x["value"] is not None]
+        print(f"{c['a']} vs its earlier log: max |difference| {max(vals)}")
+        assert c["status"] == "PASS" and max(vals) == 0.0
+    plan = S.SuitePlan.from_json((second / "plan.json").read_text())
+    assert plan.sources[-1] == {
+        "name": f"logs:{first / 'logs'}",
+        "type": "log-folder",
+        "folder": str(first / "logs"),
+    }
+    code = main(["suite", "--out", str(tmp_path / "x"), "--peer-logs", str(tmp_path / "nope")])
+    assert code == 2 and "no such folder" in capsys.readouterr().err

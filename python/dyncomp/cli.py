@@ -147,7 +147,9 @@ def _cmd_data(args: argparse.Namespace) -> int:
 def _cmd_suite(args: argparse.Namespace) -> int:
     from dyncomp.suite import suite_main
 
-    return suite_main(args.out, args.scenarios, args.jeod_dir, jeod=not args.no_jeod)
+    return suite_main(
+        args.out, args.scenarios, args.jeod_dir, jeod=not args.no_jeod, peer_logs=args.peer_logs
+    )
 
 
 def _cmd_peers_setup(args: argparse.Namespace) -> int:
@@ -246,6 +248,14 @@ def build_parser() -> argparse.ArgumentParser:
         "--no-jeod",
         action="store_true",
         help="do not compare against JEOD's rows (by default the suite does)",
+    )
+    s.add_argument(
+        "--peer-logs",
+        metavar="DIR",
+        action="append",
+        default=[],
+        help="also compare against the logs of this folder (<scenario>.<federate>.parquet or "
+        ".csv, e.g. another team's imported runs or an earlier suite's logs/); repeatable",
     )
     s.set_defaults(func=_cmd_suite)
 

@@ -18,8 +18,8 @@ report. Three stages:
 
 Logs come from **log sources** (:class:`LogSource`): a federate that runs
 (:class:`FederateSource`: reference, reference-parity, analytic) or a folder of logs to import
-(:class:`JeodLogFolder`: JEOD's ASCII logs; by default the rows that ship with dyncomp in
-``dyncomp/data/jeod``). Pairs compared for each scenario:
+(:class:`JeodLogFolder`: JEOD's ASCII logs, by default the rows that ship with dyncomp in
+``dyncomp/data/jeod``; :class:`LogFolder`: logs in the interchange format, ``--peer-logs``). Pairs compared for each scenario:
 
 - reference vs analytic, where the analytic federate is a valid reference (point-mass Earth,
   no other force);
@@ -375,6 +375,70 @@ class JeodLogFolder(LogSource):
         return merged
 
 
+class LogFolder(LogSource):
+    """A folder of logs in the interchange format (``<scenario>.<federate>.parquet`` or
+    ``.csv`` with its sidecar), e.g. another team's runs imported beforehand, or the ``logs/``
+    of an earlier suite (then the suite compares this version with that one)."""
+
+    peer = True
+
+    def __init__(self, folder: str | Path, name: str | None = None) -> None:
+        self.folder = Path(folder)
+        self.name = name or f"logs:{self.folder}"
+
+    def describe(self) -> dict[str, Any]:
+        return {"name": self.name, "type": "log-folder", "folder": str(self.folder)}
+
+    def validate(self) -> None:
+        if not self.folder.is_dir():
+            raise DyncompInputError(
+                f"--peer-logs {self.folder}: no such folder (it should hold logs named "
+                "<scenario>.<federate>.parquet or .csv)"
+            )
+        if not any(self._files()):
+            raise DyncompInputError(
+                f"--peer-logs {self.folder}: no log in this folder (expected files named "
+                "<scenario>.<federate>.parquet or .csv, e.g. RUN_2.orekit.parquet)"
+            )
+
+    def _files(self, scenario_id: str = "*") -> list[Path]:
+        return sorted(
+            f
+            for ext in ("parquet", "csv")
+            for f in self.folder.glob(f"{scenario_id}.*.{ext}")
+            if not f.name.endswith(".meta.json")
+        )
+
+    def jobs(self, scenario: Scenario) -> tuple[list[LogJob], list[str]]:
+        files = [f for f in self._files(scenario.id) if f.name.count(".") >= 2]
+        if not files:
+            return [], [f"no log of {scenario.id} in {self.folder}"]
+        out = []
+        for f in files:
+            federate = f.name[len(scenario.id) + 1 : -len(f.suffix)]
+            sha = _sha256_file(f)
+            out.append(
+                LogJob.make(
+                    self.name,
+                    "import",
+                    scenario,
+                    federate,
+                    f"sha256:{sha[:16]}",
+                    [(f.name, "log", sha)],
+                )
+            )
+        return out, []
+
+    def produce(self, job: LogJob, scenario: Scenario) -> FederateLog:
+        from dyncomp.logio import read_log
+
+        ((name, _, sha),) = job.files
+        path = self.folder / name
+        if _sha256_file(path) != sha:
+            raise DyncompInputError(f"{path}: changed since the suite was planned")
+        return read_log(path)
+
+
 def source_from_dict(d: dict[str, Any]) -> LogSource:
     """Rebuild a log source from :meth:`LogSource.describe`."""
     kind = d.get("type")
@@ -382,17 +446,25 @@ def source_from_dict(d: dict[str, Any]) -> LogSource:
         return FederateSource(d["federate"])
     if kind == "jeod-folder":
         return JeodLogFolder(d["folder"], name=d["name"])
+    if kind == "log-folder":
+        return LogFolder(d["folder"], name=d["name"])
     raise DyncompInputError(f"unknown log source type {kind!r} in the plan")
 
 
-def default_sources(jeod_dir: str | Path | None = None, jeod: bool = True) -> list[LogSource]:
-    """reference, analytic, reference-parity, and (unless ``jeod`` is False) JEOD's rows from
-    ``jeod_dir`` or, by default, those that ship with dyncomp."""
+def default_sources(
+    jeod_dir: str | Path | None = None,
+    jeod: bool = True,
+    peer_logs: Sequence[str | Path] = (),
+) -> list[LogSource]:
+    """reference, analytic, reference-parity, (unless ``jeod`` is False) JEOD's rows from
+    ``jeod_dir`` or, by default, those that ship with dyncomp, and a :class:`LogFolder` per
+    folder of ``peer_logs``."""
     out: list[LogSource] = [
         FederateSource(f) for f in ("reference", "analytic", "reference-parity")
     ]
     if jeod or jeod_dir is not None:
         out.append(JeodLogFolder(jeod_dir))
+    out += [LogFolder(f) for f in peer_logs]
     return out
 
 
@@ -571,10 +643,11 @@ def run_suite(
     jeod_dir: Path | str | None = None,
     stream: TextIO | None = None,
     jeod: bool = True,
+    peer_logs: Sequence[str | Path] = (),
 ) -> ResultSet:
     """plan -> execute -> report; the plan (``plan.json``) and the reports in ``out_dir``.
     Raises :class:`DyncompInputError` (before anything runs) on a bad input."""
-    plan = make_plan(scenario_ids, default_sources(jeod_dir, jeod))
+    plan = make_plan(scenario_ids, default_sources(jeod_dir, jeod, peer_logs))
     prepare_out_dir(out_dir)
     atomic_write_text(out_dir / "plan.json", plan.to_json())
     ex = execute(plan, out_dir, stream)
@@ -584,12 +657,16 @@ def run_suite(
 
 
 def suite_main(
-    out_dir: str, scenarios: list[str] | None, jeod_dir: str | None, jeod: bool = True
+    out_dir: str,
+    scenarios: list[str] | None,
+    jeod_dir: str | None,
+    jeod: bool = True,
+    peer_logs: Sequence[str] = (),
 ) -> int:
     from dyncomp.report import render_terminal
 
     try:
-        rs = run_suite(Path(out_dir), scenarios or None, jeod_dir, jeod=jeod)
+        rs = run_suite(Path(out_dir), scenarios or None, jeod_dir, jeod=jeod, peer_logs=peer_logs)
     except DyncompInputError as exc:
         print(f"dyncomp suite: {exc}", file=sys.stderr)
         return 2
