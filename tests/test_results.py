@@ -62,6 +62,8 @@ def test_finding_error_and_margin():
     print(f"margins: zero diff {zero.margin}, inf diff {over.margin}")
     assert zero.margin == math.inf and over.margin == 0.0
     assert info.passed and info.kind == "info" and info.margin is None
+    deg = Finding("att", "attitude", Verdict.PASS, "deg", value=0.1, tolerance=0.1)
+    assert deg.value_si == pytest.approx(0.1 * math.pi / 180, rel=1e-15)
 
 
 def _jeod_result_set(data: Path) -> ResultSet:

@@ -31,6 +31,20 @@ import numpy as np
 
 SCHEMA = "dyncomp-results/1"
 
+#: display unit -> SI factor (value_SI = value_unit * factor); the units criteria may use
+SI_PER_UNIT = {
+    "m": 1.0,
+    "m/s": 1.0,
+    "m/s^2": 1.0,
+    "N": 1.0,
+    "K": 1.0,
+    "kg/m^3": 1.0,
+    "1": 1.0,
+    "relative": 1.0,
+    "rad": 1.0,
+    "deg": math.pi / 180.0,
+}
+
 
 class Verdict(enum.StrEnum):
     """The verdict of a finding, a comparison or a whole result set."""
@@ -161,6 +175,15 @@ class Finding:
     @property
     def scenario(self) -> str:
         return "+".join(self.scenarios)
+
+    @property
+    def value_si(self) -> float | None:
+        """The value in SI (rad for deg; units outside :data:`SI_PER_UNIT` as they are)."""
+        return None if self.value is None else self.value * SI_PER_UNIT.get(self.unit, 1.0)
+
+    @property
+    def series_si(self) -> np.ndarray:
+        return self.series * SI_PER_UNIT.get(self.unit, 1.0)
 
     @property
     def passed(self) -> bool:
@@ -641,6 +664,7 @@ __all__ = [
     "ANALYTIC",
     "ROW_COLUMNS",
     "SCHEMA",
+    "SI_PER_UNIT",
     "Comparison",
     "CriterionRef",
     "Failure",

@@ -2,29 +2,18 @@
 
 from __future__ import annotations
 
-import math
 import re
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from dyncomp import DyncompInputError
+from dyncomp.results import SI_PER_UNIT
 
 CRITERIA_DIR = Path(__file__).resolve().parents[1] / "criteria"
 
 #: display unit -> SI factor (value_SI = value_unit * factor)
-UNITS = {
-    "m": 1.0,
-    "m/s": 1.0,
-    "m/s^2": 1.0,
-    "N": 1.0,
-    "K": 1.0,
-    "kg/m^3": 1.0,
-    "1": 1.0,
-    "relative": 1.0,
-    "rad": 1.0,
-    "deg": math.pi / 180.0,
-}
+UNITS = SI_PER_UNIT
 
 
 @dataclass(frozen=True)
