@@ -255,6 +255,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     s.set_defaults(func=_cmd_suite)
 
+    from dyncomp.campaign.cli import add_parser as add_campaign
+
+    add_campaign(sub)
+
     s = sub.add_parser("peers", help="peer tools run as federates (set-up)")
     peers = s.add_subparsers(dest="peers_command", required=True)
     s = peers.add_parser("setup", help="install a peer tool's runtime, e.g. `peers setup gmat`")
