@@ -115,7 +115,8 @@ def _serial(todo: list[Job], store: Store, rep: RunReport, bar: _Bar, runner) ->
 
 
 def local_cluster(n_workers: int, retries: int, **kw: Any):
-    """A LocalCluster on 127.0.0.1: one process per worker, one thread each, no dashboard."""
+    """A LocalCluster on 127.0.0.1 (scheduler, workers and the scheduler's HTTP server on a
+    free loopback port): one process per worker, one thread each."""
     import dask
     from distributed import LocalCluster
 
@@ -125,7 +126,7 @@ def local_cluster(n_workers: int, retries: int, **kw: Any):
             threads_per_worker=1,
             processes=True,
             host="127.0.0.1",
-            dashboard_address=None,
+            dashboard_address="127.0.0.1:0",
             silence_logs=logging.ERROR,
             **kw,
         )
