@@ -450,3 +450,48 @@ def test_cli_runs_and_writes_summary(tmp_path: Path, capsys) -> None:
     assert "3 jobs (3 done" in capsys.readouterr().out
     assert main(["campaign", "--example"]) == 0
     assert "[campaign]" in capsys.readouterr().out
+
+
+def test_ctrl_c_keeps_finished_jobs_and_resumes(tmp_path: Path) -> None:
+    """SIGINT (Ctrl-C) to a serial campaign: exit 1 with the 'interrupted' message, the
+    finished jobs kept; the next run computes only the rest."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    spec = _spec(
+        tmp_path,
+        HEAD
+        + textwrap.dedent(
+            """
+            [[montecarlo]]
+            name = "v"
+            scenario = "RUN_2"
+            mode = "reference-parity"
+            samples = 6
+            [montecarlo.dispersions]
+            "initial_state.v_j2000_mps" = { sigma = 1e-3 }
+            """
+        ),
+    )
+    out = tmp_path / "out"
+    code = "import sys; from dyncomp.cli import main; sys.exit(main(sys.argv[1:]))"
+    cmd = [sys.executable, "-c", code, "campaign", str(spec), "--serial", "--out", str(out)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    store = Store(out)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None:
+        if store.manifest_path.exists() and len(store.done_keys()) >= 2:
+            break
+        time.sleep(0.02)
+    assert proc.poll() is None, "the campaign finished before it could be interrupted"
+    proc.send_signal(signal.SIGINT)
+    _stdout, err = proc.communicate(timeout=120)
+    done = len(store.done_keys())
+    print(f"interrupted with {done} of 7 jobs done; stderr: {err.strip()[-200:]}")
+    assert proc.returncode == 1 and "interrupted" in err and 2 <= done < 7
+    end = [e for e in store.manifest() if e["event"] == "end"]
+    assert end and end[-1]["interrupted"] is True
+    rep = execute(make_plan(load_spec(spec)), store, "serial", progress=False)
+    assert rep.complete and rep.already_done == done and rep.computed == 7 - done

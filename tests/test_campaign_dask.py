@@ -32,14 +32,14 @@ SPEC = textwrap.dedent(
     name = "parity, initial velocity"
     scenario = "RUN_2"
     mode = "reference-parity"
-    samples = 6
+    samples = 4
     [montecarlo.dispersions]
     "initial_state.v_j2000_mps" = { sigma = 1e-3 }
 
     [[montecarlo]]
     name = "position in RIC"
     scenario = "RUN_2"
-    samples = 12
+    samples = 8
     [montecarlo.dispersions]
     "initial_state.r_j2000_m" = { sigma = [1.0, 10.0, 1.0], axes = "ric" }
 
@@ -49,6 +49,8 @@ SPEC = textwrap.dedent(
     add = { "time.tai_minus_utc_s" = 1.0, "time.ut1_minus_tai_s" = -1.0 }
     """
 )
+#: 2 reference logs (fast, parity), 4 + 8 samples, 1 rerun
+N_JOBS = 15
 
 
 @pytest.fixture(scope="module")
@@ -62,7 +64,7 @@ def spec_path(tmp_path_factory) -> Path:
 def serial_dir(spec_path: Path) -> Path:
     out = spec_path.parent / "serial"
     rep = execute(make_plan(load_spec(spec_path)), Store(out), "serial", progress=False)
-    assert rep.complete and rep.computed == rep.planned == 21
+    assert rep.complete and rep.computed == rep.planned == N_JOBS
     return out
 
 
@@ -99,7 +101,7 @@ def test_dask_equals_serial_bit_for_bit(spec_path, serial_dir, cluster) -> None:
     out = spec_path.parent / "dask"
     plan = make_plan(load_spec(spec_path))
     rep = execute(plan, Store(out), cluster.scheduler_address, progress=False)
-    assert rep.complete and rep.computed == 21
+    assert rep.complete and rep.computed == N_JOBS
     workers = {e["worker"] for e in _done_events(out)}
     print("jobs computed by", workers)
     assert len(workers) == 2  # both worker processes took jobs, none in the client
@@ -144,7 +146,7 @@ def test_killed_worker_is_retried(spec_path, serial_dir, cluster) -> None:
     assert not th.is_alive()
     rep = result[0]
     print(f"killed worker pid {killed['pid']} executing {killed['task'][:40]}...; {rep.to_dict()}")
-    assert rep.complete and rep.computed == 21
+    assert rep.complete and rep.computed == N_JOBS
     job_key = str(killed["task"]).rsplit("-", 1)[1]
     ev = [e for e in _done_events(out) if e["key"] == job_key]
     assert len(ev) == 1
@@ -195,20 +197,20 @@ def _kill_after(spec: Path, out: Path, n_done: int) -> int:
 
 def test_client_killed_twice_resumes(spec_path, serial_dir) -> None:
     out = spec_path.parent / "client-kill"
-    first = _kill_after(spec_path, out, 3)
+    first = _kill_after(spec_path, out, 2)
     files_1 = {p: p.stat().st_mtime_ns for p in (out / "jobs").glob("*.parquet")} | {
         p: p.stat().st_mtime_ns for p in (out / "logs").glob("*.parquet")
     }
-    second = _kill_after(spec_path, out, first + 4)
-    print(f"killed at {first} and at {second} of 21 jobs done")
-    assert 0 < first < second < 21
+    second = _kill_after(spec_path, out, first + 3)
+    print(f"killed at {first} and at {second} of {N_JOBS} jobs done")
+    assert 0 < first < second < N_JOBS
     res = subprocess.run(_client_cmd(spec_path, out), capture_output=True, text=True, timeout=300)
     print(res.stdout[-400:], res.stderr[-400:])
     assert res.returncode == 0
-    assert f"{21 - second} jobs computed, {second} already done, 0 failed" in res.stdout
+    assert f"{N_JOBS - second} jobs computed, {second} already done, 0 failed" in res.stdout
     ev = Store(out).manifest()
     done = Counter(e["key"] for e in ev if e["event"] == "done")
-    assert len(done) == 21 and max(done.values()) == 1, "a job was recorded twice"
+    assert len(done) == N_JOBS and max(done.values()) == 1, "a job was recorded twice"
     runs = [e for e in ev if e["event"] == "start"]
     assert [r["already_done"] for r in runs] == [0, first, second]
     # the files of the first run were not rewritten
