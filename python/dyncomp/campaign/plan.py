@@ -36,6 +36,7 @@ from dyncomp.campaign.spec import (
     FederateConfig,
     MonteCarlo,
     Override,
+    Suite,
 )
 from dyncomp.catalogue import Scenario, list_scenarios, load_scenario
 from dyncomp.catalogue._schema import fail
@@ -303,7 +304,9 @@ def _scenario(spec: CampaignSpec, key: str, sid: str) -> Scenario:
     return sc
 
 
-def _engine_config(spec: CampaignSpec, key: str, sc: Scenario, mode: str, field: str | None):
+def _engine_config(
+    spec: CampaignSpec, key: str, sc: Scenario, mode: str, field: str | None
+) -> dict[str, Any]:
     try:
         return sc.to_engine_config(mode, gravity_field=field)
     except DyncompInputError as exc:
@@ -351,7 +354,7 @@ def _mc_block(spec: CampaignSpec, plan: Plan, key: str, mc: MonteCarlo) -> Block
     return block
 
 
-def _suite_block(spec: CampaignSpec, plan: Plan, key: str, suite) -> Block:
+def _suite_block(spec: CampaignSpec, plan: Plan, key: str, suite: Suite) -> Block:
     from dyncomp.federates import check_models
 
     ids = list(suite.scenarios) if suite.scenarios is not None else None

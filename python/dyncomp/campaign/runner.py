@@ -83,7 +83,7 @@ def _log_of(x: Any) -> FederateLog:
     return x.log if isinstance(x, JobOutput) else x
 
 
-def _engine_run(cfg: dict[str, Any]) -> dict[str, np.ndarray]:
+def _engine_run(cfg: dict[str, Any]) -> dict[str, Any]:
     from dyncomp import _core
     from dyncomp.federates import engine_error
 
