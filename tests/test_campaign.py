@@ -495,3 +495,44 @@ def test_ctrl_c_keeps_finished_jobs_and_resumes(tmp_path: Path) -> None:
     assert end and end[-1]["interrupted"] is True
     rep = execute(make_plan(load_spec(spec)), store, "serial", progress=False)
     assert rep.complete and rep.already_done == done and rep.computed == 7 - done
+
+
+def test_attribution_changes_as_reruns(tmp_path: Path) -> None:
+    """`change = "all"`: one rerun job per change of dyncomp explain's attribution that applies
+    to the scenario, each equal to attribution.rerun + compare_logs of the same change."""
+    from dyncomp.compare import compare_logs
+    from dyncomp.diagnose.attribution import CHANGES_BY_ID, applicable, rerun
+    from dyncomp.federates import run_reference
+
+    spec = HEAD + textwrap.dedent(
+        """
+        [[rerun]]
+        name = "all changes"
+        scenario = "RUN_2"
+        change = "all"
+        [[rerun]]
+        name = "one of them again"
+        scenario = "RUN_2"
+        change = "ut1_+0.1s"
+        """
+    )
+    plan = make_plan(load_spec(_spec(tmp_path, spec)))
+    sc = load_scenario("RUN_2")
+    ids = [c.id for c in applicable(sc)]
+    assert [r["change"] for r in plan.blocks[0].info["runs"]] == ids
+    assert plan.blocks[1].jobs[0] in plan.blocks[0].jobs  # the same job, computed once
+    store = Store(tmp_path / "out")
+    assert execute(plan, store, "serial", progress=False).computed == len(ids) + 1
+    rows = store.read_rows(plan.jobs.values()).to_pylist()
+    ref = run_reference(sc, "reference")
+    for k, cid in zip(plan.blocks[0].jobs, ids, strict=True):
+        got = {r["criterion"]: r["value"] for r in rows if r["job_key"] == k}
+        direct = {
+            r.id: r.value for r in compare_logs(ref, rerun(sc, CHANGES_BY_ID[cid], ref)).results
+        }
+        assert got == direct, cid
+    runs = summarize(plan, store)["blocks"][0]["runs"]
+    print({r["change"]: r["status"] for r in runs})
+    bad = HEAD + "[[rerun]]\nname='x'\nscenario='RUN_2'\nchange='cd_x2'\n"
+    with pytest.raises(DyncompInputError, match="'cd_x2' does not apply to RUN_2"):
+        make_plan(load_spec(_spec(tmp_path, bad, "bad.toml")))

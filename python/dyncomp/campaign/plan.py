@@ -36,6 +36,7 @@ from dyncomp.campaign.spec import (
     FederateConfig,
     MonteCarlo,
     Override,
+    Rerun,
     Suite,
 )
 from dyncomp.catalogue import Scenario, list_scenarios, load_scenario
@@ -411,31 +412,57 @@ def _suite_block(spec: CampaignSpec, plan: Plan, key: str, suite: Suite) -> Bloc
     return block
 
 
+def _attribution_changes(spec: CampaignSpec, key: str, sc: Scenario, r: Rerun) -> list[str]:
+    """The ids of dyncomp.diagnose.attribution's changes a rerun block asks for."""
+    from dyncomp.diagnose.attribution import CHANGES_BY_ID, applicable
+
+    ok = [c.id for c in applicable(sc, r.mode)]
+    if r.change == "all":
+        return ok
+    if r.change not in CHANGES_BY_ID:
+        raise fail(
+            spec.path,
+            f"{key}.change",
+            f"unknown change {r.change!r}",
+            "all, " + ", ".join(CHANGES_BY_ID),
+        )
+    if r.change not in ok:
+        raise fail(
+            spec.path, f"{key}.change", f"{r.change!r} does not apply to {sc.id}", ", ".join(ok)
+        )
+    return [r.change]
+
+
+def _rerun_block(spec: CampaignSpec, plan: Plan, key: str, r: Rerun) -> Block:
+    sc = _scenario(spec, key, r.scenario)
+    cfg = _engine_config(spec, key, sc, r.mode, r.gravity_field)
+    apply_overrides(cfg, r.overrides, f"{spec.path}: key '{key}'")
+    ref = plan.add(log_job(sc, _plain(r.mode)))
+    block = Block(r.name, "rerun", info={"scenario": sc.id, "mode": r.mode, "reference": ref})
+    if r.change is None:
+        settings = {
+            "mode": r.mode,
+            "gravity_field": r.gravity_field,
+            "overrides": [o.as_json() for o in r.overrides],
+        }
+        block.jobs.append(plan.add(Job("rerun", sc.id, sc.sha256(), settings, (ref,))))
+        block.info["runs"] = [{"change": None, **settings}]
+        return block
+    block.info["runs"] = []
+    for cid in _attribution_changes(spec, key, sc, r):
+        settings = {"mode": r.mode, "change": cid}
+        block.jobs.append(plan.add(Job("rerun", sc.id, sc.sha256(), settings, (ref,))))
+        block.info["runs"].append({"change": cid, "gravity_field": None, "overrides": []})
+    return block
+
+
 def make_plan(spec: CampaignSpec) -> Plan:
     """Every job of the spec, deduplicated by key; inputs are checked here (scenario ids,
     models, gravity fields, override paths and values), so a bad spec fails before any job
     runs."""
     plan = Plan(spec.name, spec.seed, spec.retries)
     for i, r in enumerate(spec.reruns):
-        key = f"rerun[{i}]"
-        sc = _scenario(spec, key, r.scenario)
-        cfg = _engine_config(spec, key, sc, r.mode, r.gravity_field)
-        apply_overrides(cfg, r.overrides, f"{spec.path}: key '{key}'")
-        ref = plan.add(log_job(sc, _plain(r.mode)))
-        settings = {
-            "mode": r.mode,
-            "gravity_field": r.gravity_field,
-            "overrides": [o.as_json() for o in r.overrides],
-        }
-        k = plan.add(Job("rerun", sc.id, sc.sha256(), settings, (ref,)))
-        plan.blocks.append(
-            Block(
-                r.name,
-                "rerun",
-                [k],
-                {"scenario": sc.id, "mode": r.mode, "reference": ref, **settings},
-            )
-        )
+        plan.blocks.append(_rerun_block(spec, plan, f"rerun[{i}]", r))
     for i, mc in enumerate(spec.montecarlo):
         plan.blocks.append(_mc_block(spec, plan, f"montecarlo[{i}]", mc))
     for i, s in enumerate(spec.suites):

@@ -206,6 +206,11 @@ def compute(job: Job, inputs: Mapping[str, Any]) -> tuple[list[dict[str, Any]], 
         return [], _run_log_job(job)
     logs = [_log_of(inputs[k]) for k in job.needs]
     s = job.settings
+    if job.kind == "rerun" and "change" in s:
+        from dyncomp.diagnose.attribution import CHANGES_BY_ID, rerun
+
+        log = rerun(_scenario(job), CHANGES_BY_ID[s["change"]], logs[0], s["mode"])
+        return _rows(job, compare_logs(logs[0], log), "reference", {}), None
     if job.kind == "rerun":
         ov = [override_from_json(o) for o in s["overrides"]]
         log = _changed_log(job, logs[0], ov, s["gravity_field"])

@@ -48,6 +48,8 @@ class Rerun:
     mode: str
     gravity_field: str | None
     overrides: tuple[Override, ...]
+    #: an id of dyncomp.diagnose.attribution.CHANGES, or "all" (every one that applies)
+    change: str | None = None
 
 
 @dataclass(frozen=True)
@@ -134,6 +136,7 @@ _RERUN = {
     "scenario": Field("str"),
     "mode": Field("enum", required=False, choices=MODES),
     "gravity_field": Field("str", required=False),
+    "change": Field("str", required=False),
     **_OVERRIDES,
 }
 _MONTECARLO = {
@@ -289,9 +292,13 @@ def parse_spec(doc: dict[str, Any], file: Path) -> CampaignSpec:
     for key, t in blocks("rerun"):
         r = check_table(file, key, t, _RERUN)
         ov = _overrides(file, key, r)
-        if not ov and "gravity_field" not in r:
+        if "change" in r and (ov or "gravity_field" in r):
+            raise fail(file, key, "give either change = ID or set / add / scale / gravity_field")
+        if not ov and "gravity_field" not in r and "change" not in r:
             raise fail(
-                file, key, "a rerun changes something: give set, add, scale or gravity_field"
+                file,
+                key,
+                "a rerun changes something: give change, set, add, scale or gravity_field",
             )
         reruns.append(
             Rerun(
@@ -300,6 +307,7 @@ def parse_spec(doc: dict[str, Any], file: Path) -> CampaignSpec:
                 r.get("mode", "reference"),
                 r.get("gravity_field"),
                 ov,
+                r.get("change"),
             )
         )
     mcs = []
@@ -388,6 +396,13 @@ scale = { "drag.cd" = 2.0 }
 name = "burn 1 s late"
 scenario = "RUN_6C"
 add = { "wrenches.*.t_on_s" = 1.0, "wrenches.*.t_off_s" = 1.0 }
+
+# every one-setting change of dyncomp explain's attribution that applies to the scenario
+# (`change = "ut1_+0.1s"` for one of them; docs/diagnosis.md lists the ids)
+[[rerun]]
+name = "attribution changes, RUN_3B"
+scenario = "RUN_3B"
+change = "all"
 
 [[rerun]]
 name = "rtol 1e-10"

@@ -121,19 +121,26 @@ def summarize(plan: Plan, store: Store) -> dict[str, Any]:
     blocks = []
     for b in plan.blocks:
         if b.kind == "rerun":
-            rows = by_job.get(b.jobs[0], [])
+            runs = []
+            for k, run in zip(b.jobs, b.info["runs"], strict=True):
+                rows = by_job.get(k, [])
+                err = rows[0]["error"] if rows else None
+                runs.append(
+                    {
+                        **run,
+                        "done": k in finished,
+                        "status": rows[0]["comparison_status"] if rows else None,
+                        "error": err,
+                        "criteria": _criteria(rows) if rows and not err else [],
+                    }
+                )
             blocks.append(
                 {
                     "name": b.name,
                     "kind": "rerun",
                     "scenario": b.info["scenario"],
                     "mode": b.info["mode"],
-                    "gravity_field": b.info["gravity_field"],
-                    "overrides": b.info["overrides"],
-                    "done": b.jobs[0] in finished,
-                    "status": rows[0]["comparison_status"] if rows else None,
-                    "error": rows[0]["error"] if rows else None,
-                    "criteria": _criteria(rows) if rows and not rows[0]["error"] else [],
+                    "runs": runs,
                 }
             )
         elif b.kind == "montecarlo":
@@ -162,20 +169,25 @@ def render(summary: dict[str, Any]) -> str:
     ]
     for b in summary["blocks"]:
         if b["kind"] == "rerun":
-            change = ", ".join(f"{op} {p} {v}" for p, op, v in b["overrides"])
-            if b["gravity_field"]:
-                change = ", ".join(x for x in (f"gravity field {b['gravity_field']}", change) if x)
-            out.append(
-                f"\nrerun '{b['name']}' ({b['scenario']}, {b['mode']}; {change}): "
-                f"{b['status'] or 'not done'}"
-            )
-            if b["error"]:
-                out.append(f"  {b['error']}")
-            for c in b["criteria"]:
-                out.append(
-                    f"  {c['criterion']:<22} {c['status']:<15} {_g(c['value']):>10} "
-                    f"{c['unit']:<6} tol {_g(c['tolerance'])}"
+            for run in b["runs"]:
+                change = run["change"] or ", ".join(
+                    f"{op} {p} {v}" for p, op, v in run["overrides"]
                 )
+                if run["gravity_field"]:
+                    change = ", ".join(
+                        x for x in (f"gravity field {run['gravity_field']}", change) if x
+                    )
+                out.append(
+                    f"\nrerun '{b['name']}' ({b['scenario']}, {b['mode']}; {change}): "
+                    f"{run['status'] or 'not done'}"
+                )
+                if run["error"]:
+                    out.append(f"  {run['error']}")
+                for c in run["criteria"]:
+                    out.append(
+                        f"  {c['criterion']:<22} {c['status']:<15} {_g(c['value']):>10} "
+                        f"{c['unit']:<6} tol {_g(c['tolerance'])}"
+                    )
         elif b["kind"] == "montecarlo":
             out.append(
                 f"\nmonte carlo '{b['name']}' ({b['scenario']}, {b['mode']}, seed {b['seed']}): "
