@@ -12,11 +12,15 @@ The schema (column names, groups, units, frames) is data: :data:`SCHEMA_GROUPS` 
 from __future__ import annotations
 
 import csv
+import datetime as _dt
 import hashlib
 import json
 import math
 import re
+import stat
+import tomllib
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +32,7 @@ from dyncomp.catalogue.io import atomic_path, write_bytes_atomic, write_text_ato
 SCHEMA_VERSION = 1
 
 # --------------------------------------------------------------------------------------
-# Schema as data: (group, column names, unit, frame / convention).  LOG_SCHEMA.md "Columns".
+# Schema as data: python/dyncomp/log_schema.toml (quantity, columns, unit, frame, description).
 # --------------------------------------------------------------------------------------
 
 
@@ -40,56 +44,45 @@ def _mat(stem: str) -> list[str]:
     return [f"{stem}_{i}{j}" for i in range(3) for j in range(3)]
 
 
+@dataclass(frozen=True)
+class SchemaGroup:
+    """One ``[[group]]`` of log_schema.toml: columns sharing a quantity, unit and frame."""
+
+    quantity: str
+    columns: tuple[str, ...]
+    unit: str
+    pint_unit: str
+    frame: str
+    description: str
+
+
+def _load_schema() -> list[SchemaGroup]:
+    doc = tomllib.loads(
+        resources.files("dyncomp").joinpath("log_schema.toml").read_text(encoding="utf-8")
+    )
+    return [
+        SchemaGroup(
+            g["quantity"],
+            tuple(g["columns"]),
+            g["unit"],
+            g["pint_unit"],
+            g["frame"],
+            g["description"],
+        )
+        for g in doc["group"]
+    ]
+
+
+#: the schema groups, in the order of log_schema.toml (= the column order of written files)
+SCHEMA: list[SchemaGroup] = _load_schema()
+
+#: (group, column names, unit, frame / convention), the tuple view of :data:`SCHEMA`
 SCHEMA_GROUPS: list[tuple[str, list[str], str, str]] = [
-    ("time", ["t_s"], "s", "seconds since epoch_utc on the simulation clock (TAI-uniform)"),
-    ("position", _vec("r_j2000", "m"), "m", "Earth-centred J2000, vehicle CM"),
-    ("velocity", _vec("v_j2000", "mps"), "m/s", "Earth-centred J2000"),
-    ("acceleration", _vec("a_j2000", "mps2"), "m/s^2", "J2000, total"),
-    ("acceleration", _vec("a_nongrav_j2000", "mps2"), "m/s^2", "J2000, non-gravitational"),
-    ("planet-fixed position", _vec("r_ecef", "m"), "m", "T_j2000_to_ecef = R N P"),
-    (
-        "attitude quaternion",
-        ["q_j2000_body_s", "q_j2000_body_x", "q_j2000_body_y", "q_j2000_body_z"],
-        "1",
-        "scalar first, left transformation: q = [cos(θ/2), -sin(θ/2) u]",
-    ),
-    ("attitude matrix", _mat("T_j2000_body"), "1", "v_body = T v_j2000"),
-    (
-        "Euler angles",
-        [f"euler_lvlh_{k}_rad" for k in (1, 2, 3)],
-        "rad",
-        "LVLH->body, sequence of euler_sequences.lvlh, in sequence order",
-    ),
-    (
-        "Euler angles",
-        [f"euler_j2000_{k}_rad" for k in (1, 2, 3)],
-        "rad",
-        "J2000->body, sequence of euler_sequences.j2000, in sequence order",
-    ),
-    ("angular velocity", _vec("w_body", "radps"), "rad/s", "body w.r.t. inertial, body axes"),
-    ("angular acceleration", _vec("wdot_body", "radps2"), "rad/s^2", "body axes"),
-    ("geodetic", ["alt_geodetic_m"], "m", "scenario ellipsoid"),
-    ("geodetic", ["lat_geodetic_rad", "lon_rad"], "rad", "scenario ellipsoid"),
-    ("atmosphere", ["rho_kgpm3"], "kg/m^3", "at the vehicle"),
-    ("atmosphere", ["temp_K"], "K", "at the vehicle"),
-    ("Sun, Moon", _vec("r_sun_j2000", "m"), "m", "geocentric J2000"),
-    ("Sun, Moon", _vec("r_moon_j2000", "m"), "m", "geocentric J2000"),
-    ("gravity", _vec("a_grav_earth_j2000", "mps2"), "m/s^2", "J2000, Earth part"),
-    ("gravity", _vec("a_grav_3body_j2000", "mps2"), "m/s^2", "J2000, third-body part"),
-    ("gravity-gradient torque", _vec("tau_gg_struct", "Nm"), "N m", "structural frame"),
-    ("aerodynamics", _vec("f_aero_struct", "N"), "N", "structural frame"),
-    ("aerodynamics", _vec("tau_aero_struct", "Nm"), "N m", "structural frame"),
-    ("external", _vec("f_ext_struct", "N"), "N", "structural frame, all non-grav external"),
-    ("external", _vec("tau_ext_struct", "Nm"), "N m", "structural frame"),
-    ("orbit", ["sma_m"], "m", "osculating, about Earth, scenario mu"),
-    ("orbit", ["ecc"], "1", "osculating"),
-    ("orbit", ["inc_rad", "raan_rad", "argp_rad", "ta_rad"], "rad", "osculating, J2000"),
-    ("Earth orientation", _mat("P"), "1", "J2000 -> mean of date (conventional)"),
-    ("Earth orientation", _mat("N"), "1", "mean -> true of date (conventional)"),
-    ("Earth orientation", _mat("R"), "1", "R3(GAST): true of date -> Earth-fixed"),
-    ("Earth orientation", _mat("T_j2000_to_ecef"), "1", "R N P (and polar motion)"),
-    ("Earth orientation", ["dpsi_rad", "deps_rad", "eqeq_rad", "gast_rad"], "rad", "IAU-1980"),
+    (g.quantity, list(g.columns), g.unit, g.frame) for g in SCHEMA
 ]
+
+#: column name -> its schema group
+COLUMN_INFO: dict[str, SchemaGroup] = {n: g for g in SCHEMA for n in g.columns}
 
 #: column name -> (group, unit, frame)
 COLUMNS: dict[str, tuple[str, str, str]] = {
@@ -164,7 +157,572 @@ _META_TYPES: dict[str, type | tuple[type, ...]] = {
     "run_stats": dict,
     "peer": dict,
 }
-_EPOCH_RE = re.compile(r"^\d{4}-\d{2}-\d{2}T\d{2}:\d{2}:\d{2}(\.\d+)?Z$")
+_TYPE_NAMES = {int: "an integer", str: "a string", dict: "a JSON object", list: "a JSON list"}
+_EPOCH_RE = re.compile(r"^(\d{4})-(\d{2})-(\d{2})T(\d{2}):(\d{2}):(\d{2})(\.\d+)?Z$")
+_SHA_RE = re.compile(r"^[0-9a-f]{64}$")
+
+#: ranges of the metadata numbers (inclusive). TAI-UTC has been 10..37 s since 1972 (and a
+#: few seconds before); |UT1-UTC| is kept below 0.9 s by leap seconds.
+META_RANGES: dict[str, tuple[float, float]] = {
+    "tai_minus_utc_s": (0.0, 100.0),
+    "ut1_minus_utc_s": (-1.0, 1.0),
+}
+#: calendar years an epoch may have (DE405 and the IAU-1980 models are used far inside this)
+EPOCH_YEARS = (1900, 2200)
+#: tolerance on |q| - 1 of a logged attitude quaternion (unit norm)
+QUAT_NORM_TOL = 1e-6
+#: tolerance on max |T T^T - I| and |det T - 1| of a logged rotation matrix
+ORTHO_TOL = 1e-6
+#: logged times must lie within +- this many seconds of the epoch (~317 years)
+T_ABS_MAX_S = 1e10
+#: the rotation-matrix groups checked for orthonormality
+ROTATION_GROUPS = ("T_j2000_body", "P", "N", "R", "T_j2000_to_ecef")
+_TEXT_MAX = 4096
+
+
+@dataclass(frozen=True)
+class UnsetAtT0:
+    """Cells a log flags as not computed at one time (JEOD's derivatives at t = 0)."""
+
+    time_s: float
+    columns: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class ImportInfo:
+    """``meta["import"]``: how an importer made this log from another tool's file."""
+
+    source_format: str | None
+    file: str | None
+    conversions: tuple[str, ...]
+    unit_conversions: tuple[dict[str, Any], ...]
+    unset_at_t0: UnsetAtT0 | None
+    sampling: dict[str, Any] | None
+    parts: tuple[ImportInfo, ...]
+    raw: dict[str, Any]
+
+
+@dataclass(frozen=True)
+class LogMeta:
+    """The typed, validated metadata of a federate log (``FederateLog.meta`` is its dict)."""
+
+    schema_version: int
+    federate: str
+    federate_version: str
+    scenario: str
+    scenario_sha256: str | None
+    epoch_utc: str
+    epoch: _dt.datetime
+    tai_minus_utc_s: float
+    ut1_minus_utc_s: float
+    euler_sequences: dict[str, str]
+    models: dict[str, Any]
+    constants: dict[str, float]
+    constants_end: dict[str, float] | None
+    imported: ImportInfo | None
+    notes: str | None
+    run_stats: dict[str, Any] | None
+    extras: dict[str, Any]
+
+    @property
+    def frames(self) -> dict[str, str]:
+        """Column group -> frame / convention of the schema (log_schema.toml)."""
+        return {g.quantity: g.frame for g in SCHEMA}
+
+    @property
+    def time_references(self) -> dict[str, Any]:
+        return {
+            "epoch_utc": self.epoch_utc,
+            "tai_minus_utc_s": self.tai_minus_utc_s,
+            "ut1_minus_utc_s": self.ut1_minus_utc_s,
+            "time_column": "t_s: seconds since epoch_utc on the simulation clock (TAI-uniform)",
+        }
+
+    @classmethod
+    def from_dict(cls, meta: Any, path: str | Path = "<log>") -> LogMeta:
+        """Validate ``meta`` (see :func:`validate_meta`) and return its typed view."""
+        return validate_meta(meta, path)
+
+
+def _err(path: str | Path, msg: str) -> DyncompInputError:
+    return DyncompInputError(f"{path}: {msg}")
+
+
+class ColumnError(DyncompInputError):
+    """A bad value in a log column: ``row`` (0-based data row, None for the whole column),
+    ``column`` (schema name) and ``problem``; importers re-word it with the source file's line
+    and column."""
+
+    def __init__(self, path: str | Path, row: int | None, column: str, problem: str, where=""):
+        self.path, self.row, self.column, self.problem = str(path), row, column, problem
+        at = f"row {row + 1}{f' ({where})' if where else ''}, " if row is not None else ""
+        super().__init__(f"{path}: {at}column {column!r}: {problem}")
+
+
+def check_column_name(name: str, path: str | Path = "<log>") -> None:
+    """Raise unless ``name`` is a schema column or an ``x_`` extra; diagnoses wrong units."""
+    if name in COLUMNS or (name.startswith(EXTRA_PREFIX) and len(name) > len(EXTRA_PREFIX)):
+        if name.isprintable() and len(name) <= 200:
+            return
+    shown = name if len(name) <= 80 else name[:80] + "..."
+    if not name.isprintable() or len(name) > 200:
+        raise _err(path, f"column {shown!r}: not a printable column name of at most 200 characters")
+    stem, _, unit = name.rpartition("_")
+    if stem in _STEMS:
+        want = _STEMS[stem]
+        want_unit = COLUMNS[want][1]
+        raise _err(
+            path,
+            f"column {name!r}: wrong unit {unit!r}; the schema wants {want!r} "
+            f"(unit {want_unit}, SI). Convert the values and rename the column.",
+        )
+    if name in _STEMS:
+        want = _STEMS[name]
+        raise _err(
+            path,
+            f"column {name!r}: unit suffix missing; the schema wants {want!r} "
+            f"(unit {COLUMNS[want][1]}).",
+        )
+    raise _err(
+        path,
+        f"column {shown!r}: not a column of the log schema (see docs/log_schema.md); "
+        f"prefix it with {EXTRA_PREFIX!r} to carry it as an extra",
+    )
+
+
+def _non_finite(value: Any, where: str) -> str | None:
+    """Dotted key path of the first non-finite number (NaN, inf, or an integer beyond the
+    float range) inside ``value``."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return where
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 2**1023:
+        return where
+    if isinstance(value, dict):
+        for k, v in value.items():
+            hit = _non_finite(v, f"{where}.{k}" if where else str(k))
+            if hit is not None:
+                return hit
+    if isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            hit = _non_finite(v, f"{where}[{i}]")
+            if hit is not None:
+                return hit
+    return None
+
+
+def _lookup(meta: dict, dotted: str) -> Any:
+    v: Any = meta
+    for part in re.split(r"\.|(?=\[)", dotted):
+        v = v[int(part[1:-1])] if part.startswith("[") else v[part]
+    return v
+
+
+def _is_num(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _text(path: str | Path, key: str, v: Any, empty_ok: bool = False) -> str:
+    if not isinstance(v, str):
+        raise _err(path, f"metadata key {key!r}: expected a string, got {type(v).__name__}")
+    if (not v.strip() and not empty_ok) or len(v) > _TEXT_MAX:
+        raise _err(
+            path,
+            f"metadata key {key!r}: expected a non-empty string of at most "
+            f"{_TEXT_MAX} characters, got {v[:40]!r}{'...' if len(v) > 40 else ''}",
+        )
+    return v
+
+
+def parse_epoch(text: str, path: str | Path = "<log>", key: str = "epoch_utc") -> _dt.datetime:
+    """The UTC epoch of ISO 8601 ``YYYY-MM-DDTHH:MM:SS[.fff]Z`` as a datetime; refuses dates
+    that do not exist (month 13, day 45, hour 24, year 0), leap-second labels (seconds 60:
+    the comparison's epoch arithmetic has no leap-second table) and years outside
+    :data:`EPOCH_YEARS`."""
+    m = _EPOCH_RE.match(text)
+    if m is None:
+        raise _err(
+            path,
+            f"metadata key {key!r}: {text[:60]!r} is not ISO 8601 UTC like 2007-11-20T00:00:00Z",
+        )
+    y, mo, d, h, mi, s = (int(g) for g in m.groups()[:6])
+    frac = float(m.group(7)) if m.group(7) else 0.0
+    try:
+        if s >= 60:
+            raise ValueError("second must be in 0..59 (leap-second labels are not supported)")
+        ep = _dt.datetime(y, mo, d, h, mi, s, tzinfo=_dt.UTC)
+    except ValueError as e:
+        raise _err(
+            path, f"metadata key {key!r}: {text!r} is not a valid UTC date and time ({e})"
+        ) from None
+    if not EPOCH_YEARS[0] <= y <= EPOCH_YEARS[1]:
+        raise _err(
+            path, f"metadata key {key!r}: year {y} outside {EPOCH_YEARS[0]}..{EPOCH_YEARS[1]}"
+        )
+    return ep + _dt.timedelta(seconds=frac)
+
+
+def _import_info(imp: dict, path: str | Path, key: str = "import") -> ImportInfo:
+    def want(k: str, typ: type, what: str) -> Any:
+        v = imp.get(k)
+        if v is not None and (isinstance(v, bool) or not isinstance(v, typ)):
+            raise _err(path, f"metadata {key}.{k}: expected {what}, got {type(v).__name__}")
+        return v
+
+    for k in ("source_format", "file", "kind", "constants_source"):
+        want(k, str, "a string")
+    conv = want("conversions", list, "a list of strings") or []
+    for i, c in enumerate(conv):
+        if not isinstance(c, str):
+            raise _err(
+                path, f"metadata {key}.conversions[{i}]: expected a string, got {type(c).__name__}"
+            )
+    uconv = want("unit_conversions", list, "a list of objects") or []
+    for i, c in enumerate(uconv):
+        if not isinstance(c, dict):
+            raise _err(path, f"metadata {key}.unit_conversions[{i}]: expected an object")
+    flipped = want("quaternion_rows_flipped", list, "a list of row numbers") or []
+    for i, r in enumerate(flipped):
+        if isinstance(r, bool) or not isinstance(r, int) or r < 1:
+            raise _err(
+                path,
+                f"metadata {key}.quaternion_rows_flipped[{i}]: {r!r} is not a "
+                "row number (integer >= 1)",
+            )
+    unset = None
+    u = want("unset_at_t0", dict, "an object {time_s, columns}")
+    if u is not None:
+        extra = sorted(set(u) - {"time_s", "columns"})
+        if extra:
+            raise _err(
+                path,
+                f"metadata {key}.unset_at_t0: unknown key(s) {', '.join(extra)} "
+                "(allowed: time_s, columns)",
+            )
+        ts = u.get("time_s", 0.0)
+        if not _is_num(ts) or not math.isfinite(ts):
+            raise _err(
+                path, f"metadata {key}.unset_at_t0.time_s: {ts!r} is not a finite number of seconds"
+            )
+        cols = u.get("columns", [])
+        if not isinstance(cols, list):
+            raise _err(
+                path,
+                f"metadata {key}.unset_at_t0.columns: expected a list of column "
+                f"names, got {type(cols).__name__}",
+            )
+        for i, c in enumerate(cols):
+            if not isinstance(c, str):
+                raise _err(
+                    path, f"metadata {key}.unset_at_t0.columns[{i}]: {c!r} is not a column name"
+                )
+            if c == "t_s":
+                raise _err(
+                    path,
+                    f"metadata {key}.unset_at_t0.columns[{i}]: the time column "
+                    "t_s cannot be flagged unset",
+                )
+            check_column_name(c, f"{path}: metadata {key}.unset_at_t0.columns[{i}]")
+        unset = UnsetAtT0(float(ts), tuple(cols))
+    samp = want("sampling", dict, "an object")
+    if samp is not None:
+        for k, typ, what in (
+            ("description", str, "a string"),
+            ("rows", int, "an integer"),
+            ("rows_full", int, "an integer"),
+        ):
+            v = samp.get(k)
+            if v is None or isinstance(v, bool) or not isinstance(v, typ):
+                raise _err(path, f"metadata {key}.sampling.{k}: expected {what}, got {v!r}")
+        if not 1 <= samp["rows"] <= samp["rows_full"] <= 10**9:
+            raise _err(
+                path,
+                f"metadata {key}.sampling: rows {samp['rows']} / rows_full "
+                f"{samp['rows_full']} not 1 <= rows <= rows_full",
+            )
+        step = samp.get("log_interval_s")
+        if not _is_num(step) or not 0 < step < T_ABS_MAX_S:
+            raise _err(
+                path,
+                f"metadata {key}.sampling.log_interval_s: {step!r} is not a "
+                "positive number of seconds",
+            )
+        win = samp.get("windows_s", [])
+        ok = isinstance(win, list) and all(
+            isinstance(w, list) and len(w) == 2 and all(_is_num(x) for x in w) and w[0] <= w[1]
+            for w in win
+        )
+        if not ok:
+            raise _err(
+                path,
+                f"metadata {key}.sampling.windows_s: expected a list of "
+                "[start, end] pairs of seconds",
+            )
+    parts = want("parts", list, "a list of objects") or []
+    sub = []
+    for i, p in enumerate(parts):
+        if not isinstance(p, dict):
+            raise _err(path, f"metadata {key}.parts[{i}]: expected an object")
+        sub.append(_import_info(p, path, f"{key}.parts[{i}]"))
+    return ImportInfo(
+        source_format=imp.get("source_format"),
+        file=imp.get("file"),
+        conversions=tuple(conv),
+        unit_conversions=tuple(uconv),
+        unset_at_t0=unset,
+        sampling=samp,
+        parts=tuple(sub),
+        raw=imp,
+    )
+
+
+def _catalogue_sha256(scenario: str) -> str | None:
+    """The catalogue's hash of ``scenario``; None when it is not a catalogue scenario."""
+    from dyncomp.catalogue import load_scenario, scenario_ids
+
+    if scenario not in scenario_ids():
+        return None
+    return load_scenario(scenario).sha256()
+
+
+def validate_meta(meta: Any, path: str | Path = "<log>") -> LogMeta:
+    """The one validation layer of log metadata: every key, its type and range, the validity
+    of the epoch, the euler sequences, constants (finite; the named ones positive), the
+    importer's block (``import``: unset cells, sampling, conversions) and the scenario hash
+    (64 hex digits, not zero, equal to the catalogue's when the scenario is in it). Returns
+    the typed :class:`LogMeta`."""
+    if not isinstance(meta, dict):
+        raise _err(path, "metadata: expected a JSON object")
+    bad = _non_finite(meta, "")
+    if bad is not None:
+        raise _err(
+            path,
+            f"metadata key {bad!r}: value {str(_lookup(meta, bad))[:40]} is not a finite number "
+            "(NaN/inf not allowed in the metadata)",
+        )
+    missing = [k for k in REQUIRED_META if k not in meta]
+    if missing:
+        raise _err(path, f"metadata: missing required key(s) {', '.join(missing)}")
+    known = set(REQUIRED_META) | set(OPTIONAL_META)
+    unknown = [k for k in meta if k not in known and not str(k).startswith(EXTRA_PREFIX)]
+    if unknown:
+        raise _err(
+            path,
+            f"metadata: unknown key(s) {', '.join(map(str, unknown))[:200]}; allowed: "
+            f"{', '.join(sorted(known))} (or an {EXTRA_PREFIX!r} prefix for extras)",
+        )
+    for k, v in meta.items():
+        want = _META_TYPES.get(k)
+        if want is None:
+            continue
+        if isinstance(v, bool) or not isinstance(v, want):
+            what = _TYPE_NAMES.get(want, "a number") if not isinstance(want, tuple) else "a number"
+            raise _err(path, f"metadata key {k!r}: expected {what}, got {type(v).__name__}")
+    if meta["schema_version"] != SCHEMA_VERSION:
+        raise _err(
+            path,
+            f"metadata key 'schema_version': {meta['schema_version']} is not supported "
+            f"(this reader knows {SCHEMA_VERSION})",
+        )
+    for k in ("federate", "federate_version", "scenario"):
+        _text(path, k, meta[k])
+    if "notes" in meta:
+        _text(path, "notes", meta["notes"], empty_ok=True)
+    epoch = parse_epoch(meta["epoch_utc"], path)
+    for k, (lo, hi) in META_RANGES.items():
+        if not lo <= meta[k] <= hi:
+            raise _err(path, f"metadata key {k!r}: {meta[k]!r} s outside {lo:g}..{hi:g} s")
+    for frame, seq in meta["euler_sequences"].items():
+        if frame not in ("lvlh", "j2000"):
+            raise _err(
+                path, f"metadata euler_sequences: unknown frame {frame[:40]!r} (lvlh, j2000)"
+            )
+        if seq not in EULER_SEQUENCES:
+            raise _err(
+                path,
+                f"metadata euler_sequences.{frame}: {str(seq)[:40]!r} is not one of "
+                f"{', '.join(EULER_SEQUENCES)}",
+            )
+    for key in ("constants", "constants_end"):
+        if key not in meta:
+            continue
+        # the CONSTANT_KEYS are the ones LOG_SCHEMA.md names; a federate may log more
+        # (derived ellipsoid values, ...): they are compared too, so only the values are checked
+        for ck, cv in meta[key].items():
+            if not _is_num(cv) or not math.isfinite(cv):
+                raise _err(path, f"metadata {key}.{ck}: expected a finite number, got {cv!r}")
+            if ck in CONSTANT_KEYS and (cv < 0 or (cv == 0 and ck != "flattening_inv_earth")):
+                raise _err(path, f"metadata {key}.{ck}: {cv!r} must be positive")
+    sha = meta.get("scenario_sha256")
+    if sha is not None:
+        if not _SHA_RE.match(sha) or set(sha) == {"0"}:
+            raise _err(
+                path,
+                f"metadata key 'scenario_sha256': {sha[:70]!r} is not the SHA-256 "
+                "of a scenario (64 lower-case hex digits, not all zero)",
+            )
+        want_sha = _catalogue_sha256(meta["scenario"])
+        if want_sha is not None and sha != want_sha:
+            raise _err(
+                path,
+                f"metadata key 'scenario_sha256': {sha} is not the hash of catalogue scenario "
+                f"{meta['scenario']} ({want_sha}): the log was made from another definition of "
+                "the scenario (run it again, or drop the key for a log of a modified scenario)",
+            )
+    imported = _import_info(meta["import"], path) if "import" in meta else None
+    return LogMeta(
+        schema_version=meta["schema_version"],
+        federate=meta["federate"],
+        federate_version=meta["federate_version"],
+        scenario=meta["scenario"],
+        scenario_sha256=sha,
+        epoch_utc=meta["epoch_utc"],
+        epoch=epoch,
+        tai_minus_utc_s=float(meta["tai_minus_utc_s"]),
+        ut1_minus_utc_s=float(meta["ut1_minus_utc_s"]),
+        euler_sequences=dict(meta["euler_sequences"]),
+        models=dict(meta["models"]),
+        constants={k: float(v) for k, v in meta["constants"].items()},
+        constants_end=(
+            {k: float(v) for k, v in meta["constants_end"].items()}
+            if "constants_end" in meta
+            else None
+        ),
+        imported=imported,
+        notes=meta.get("notes"),
+        run_stats=meta.get("run_stats"),
+        extras={k: v for k, v in meta.items() if str(k).startswith(EXTRA_PREFIX)},
+    )
+
+
+def _rotation_problem(M: np.ndarray) -> tuple[int, str] | None:
+    """First row whose 3x3 matrix is not a rotation (orthonormal, det +1), and why."""
+    with np.errstate(all="ignore"):
+        e = np.abs(M @ np.swapaxes(M, 1, 2) - np.eye(3)).reshape(len(M), 9).max(axis=1)
+        det = np.linalg.det(M)
+    bad = np.flatnonzero(~(e <= ORTHO_TOL) | ~(np.abs(det - 1.0) <= ORTHO_TOL))
+    if not bad.size:
+        return None
+    i = int(bad[0])
+    return i, (
+        f"not a rotation matrix (max |T T^T - I| = {e[i]:.3g}, det = {det[i]:.6g}; "
+        f"tolerance {ORTHO_TOL:g})"
+    )
+
+
+def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>") -> None:
+    """Names, lengths, finiteness, times strictly increasing within +-T_ABS_MAX_S, vector /
+    matrix / quaternion groups complete, quaternions of unit norm (QUAT_NORM_TOL), rotation
+    matrices orthonormal with det +1 (ORTHO_TOL). Raises :class:`ColumnError` for a bad value
+    (row and column)."""
+    if "t_s" not in columns:
+        bad_t = [c for c in columns if c == "t" or c.startswith("t_")]
+        hint = f" (found {bad_t[0]!r}: the time column must be 't_s', seconds)" if bad_t else ""
+        if bad_t:
+            check_column_name(bad_t[0], path)
+        raise _err(path, f"column 't_s': missing (time column required){hint}")
+    for name in columns:
+        check_column_name(name, path)
+    for name, arr in columns.items():
+        if np.ndim(arr) != 1:
+            raise _err(
+                path,
+                f"column {name!r}: a {np.ndim(arr)}-d array of shape {np.shape(arr)}; a column "
+                "must be a 1-d array with one value per row",
+            )
+    t = columns["t_s"]
+    n = len(t)
+    if n == 0:
+        raise _err(path, "no data rows")
+    for name, arr in columns.items():
+        if arr.shape != (n,):
+            raise _err(path, f"column {name!r}: {arr.shape[0]} values, expected {n} (as t_s)")
+        bad = np.flatnonzero(~np.isfinite(arr))
+        if bad.size:
+            i = int(bad[0])
+            where = f"t = {float(t[i])!r} s" if name != "t_s" else "time"
+            raise ColumnError(
+                path,
+                i,
+                name,
+                f"value {float(arr[i])!r} is not finite (NaN/inf not allowed: leave the column "
+                "out instead)",
+                where,
+            )
+    big = np.flatnonzero(np.abs(t) > T_ABS_MAX_S)
+    if big.size:
+        i = int(big[0])
+        raise ColumnError(
+            path, i, "t_s", f"time {float(t[i])!r} s is beyond +-{T_ABS_MAX_S:g} s of the epoch"
+        )
+    dt = np.diff(t)
+    bad = np.flatnonzero(~(dt > 0))
+    if bad.size:
+        i = int(bad[0]) + 1
+        kind = "duplicate" if dt[i - 1] == 0 else "decreasing"
+        raise ColumnError(
+            path,
+            i,
+            "t_s",
+            f"{kind} time {float(t[i])!r} s after {float(t[i - 1])!r} s (rows must be strictly "
+            "increasing in time)",
+        )
+    # completeness: a vector, matrix, quaternion or Euler triple is all or nothing (scalar
+    # lists such as the orbital elements may be logged in part)
+    for group, names, _unit, _frame in SCHEMA_GROUPS:
+        if not all(_COMPOUND.search(n) for n in names):
+            continue
+        present = [c for c in names if c in columns]
+        if present and len(present) != len(names):
+            miss = [c for c in names if c not in columns]
+            raise _err(
+                path,
+                f"column {miss[0]!r}: missing; group {group!r} has {', '.join(present)} "
+                f"but needs all of {', '.join(names)}",
+            )
+    qn = ["q_j2000_body_s", "q_j2000_body_x", "q_j2000_body_y", "q_j2000_body_z"]
+    if qn[0] in columns:
+        with np.errstate(all="ignore"):
+            norm = np.linalg.norm(np.column_stack([columns[c] for c in qn]), axis=1)
+        bad = np.flatnonzero(~(np.abs(norm - 1.0) <= QUAT_NORM_TOL))
+        if bad.size:
+            i = int(bad[0])
+            raise ColumnError(
+                path,
+                i,
+                "q_j2000_body_s",
+                f"quaternion norm {norm[i]!r} is not 1 (tolerance {QUAT_NORM_TOL:g}): not an "
+                "attitude",
+                f"t = {float(t[i])!r} s",
+            )
+    for stem in ROTATION_GROUPS:
+        names = _mat(stem)
+        if names[0] not in columns:
+            continue
+        M = np.stack([columns[c] for c in names], axis=1).reshape(-1, 3, 3)
+        hit = _rotation_problem(M)
+        if hit is not None:
+            raise ColumnError(
+                path, hit[0], names[0], f"{stem}: {hit[1]}", f"t = {float(t[hit[0]])!r} s"
+            )
+
+
+def validate_log(log: FederateLog, path: str | Path = "<log>") -> LogMeta:
+    """Metadata, columns, and the two together (cells flagged unset must be log columns)."""
+    lm = validate_meta(log.meta, path)
+    validate_columns(log.columns, path)
+    infos = [lm.imported] if lm.imported else []
+    while infos:
+        info = infos.pop()
+        infos.extend(info.parts)
+        if info.unset_at_t0 is None:
+            continue
+        gone = [c for c in info.unset_at_t0.columns if c not in log.columns]
+        if gone:
+            raise _err(
+                path,
+                f"metadata import.unset_at_t0.columns: {gone[0]!r} is not a column of this log",
+            )
+    return lm
 
 
 @dataclass
@@ -206,6 +764,65 @@ class FederateLog:
         fed = self.meta.get("federate", "?")
         return f"{fed} ({self.source})" if self.source else str(fed)
 
+    @property
+    def log_meta(self) -> LogMeta:
+        """The typed metadata (validated; raises :class:`dyncomp.DyncompInputError`)."""
+        return validate_meta(self.meta, self.source or "<log>")
+
+    def column_attrs(self, name: str) -> dict[str, str]:
+        """Unit, frame, quantity and description of a column (log_schema.toml); extras get
+        unit and frame "unknown"."""
+        g = COLUMN_INFO.get(name)
+        if g is None:
+            return {
+                "units": "unknown",
+                "frame": "unknown",
+                "quantity": "extra column",
+                "description": "extra column (x_ prefix), carried unvalidated",
+            }
+        return {
+            "units": g.unit,
+            "frame": g.frame,
+            "quantity": g.quantity,
+            "description": g.description,
+        }
+
+    def to_pandas(self):  # -> pandas.DataFrame
+        """The columns as a pandas DataFrame indexed by ``t_s``; ``df.attrs`` holds the
+        metadata (``meta``), and per column ``units`` and ``frames`` (log_schema.toml)."""
+        import pandas as pd
+
+        names = [c for c in _ordered(self.columns) if c != "t_s"]
+        df = pd.DataFrame(
+            {c: np.asarray(self.columns[c], dtype=np.float64) for c in names},
+            index=pd.Index(np.asarray(self.t, dtype=np.float64), name="t_s"),
+        )
+        df.attrs["meta"] = json.loads(json.dumps(self.meta))
+        df.attrs["source"] = self.source
+        df.attrs["units"] = {c: self.column_attrs(c)["units"] for c in ["t_s", *names]}
+        df.attrs["frames"] = {c: self.column_attrs(c)["frame"] for c in ["t_s", *names]}
+        return df
+
+    def to_xarray(self):  # -> xarray.Dataset
+        """The columns as an xarray Dataset on the dimension ``t_s``; every variable carries
+        ``units``, ``frame``, ``quantity`` and ``description`` attributes, the dataset the
+        metadata as JSON (``attrs["dyncomp_meta"]``) and its main keys."""
+        import xarray as xr
+
+        t = np.asarray(self.t, dtype=np.float64)
+        data_vars = {
+            c: ("t_s", np.asarray(self.columns[c], dtype=np.float64), self.column_attrs(c))
+            for c in _ordered(self.columns)
+            if c != "t_s"
+        }
+        ds = xr.Dataset(data_vars, coords={"t_s": ("t_s", t, self.column_attrs("t_s"))})
+        ds.attrs["dyncomp_meta"] = json.dumps(self.meta, sort_keys=True)
+        for k in ("federate", "federate_version", "scenario", "epoch_utc"):
+            if k in self.meta:
+                ds.attrs[k] = str(self.meta[k])
+        ds.attrs["source"] = self.source
+        return ds
+
 
 def vec_columns(stem: str, unit: str) -> list[str]:
     """Schema names of a vector group, e.g. ``vec_columns("r_j2000", "m")``."""
@@ -215,189 +832,6 @@ def vec_columns(stem: str, unit: str) -> list[str]:
 def mat_columns(stem: str) -> list[str]:
     """Schema names of a 3x3 matrix group in row-major order."""
     return _mat(stem)
-
-
-# --------------------------------------------------------------------------------------
-# validation
-# --------------------------------------------------------------------------------------
-
-
-def _err(path: str | Path, msg: str) -> DyncompInputError:
-    return DyncompInputError(f"{path}: {msg}")
-
-
-def check_column_name(name: str, path: str | Path = "<log>") -> None:
-    """Raise unless ``name`` is a schema column or an ``x_`` extra; diagnoses wrong units."""
-    if name in COLUMNS or (name.startswith(EXTRA_PREFIX) and len(name) > len(EXTRA_PREFIX)):
-        return
-    stem, _, unit = name.rpartition("_")
-    if stem in _STEMS:
-        want = _STEMS[stem]
-        want_unit = COLUMNS[want][1]
-        raise _err(
-            path,
-            f"column {name!r}: wrong unit {unit!r}; the schema wants {want!r} "
-            f"(unit {want_unit}, SI). Convert the values and rename the column.",
-        )
-    if name in _STEMS:
-        want = _STEMS[name]
-        raise _err(
-            path,
-            f"column {name!r}: unit suffix missing; the schema wants {want!r} "
-            f"(unit {COLUMNS[want][1]}).",
-        )
-    raise _err(
-        path,
-        f"column {name!r}: not a column of the log schema (see docs/log_schema.md); "
-        f"prefix it with {EXTRA_PREFIX!r} to carry it as an extra",
-    )
-
-
-def _non_finite(value: Any, where: str) -> str | None:
-    """Dotted key path of the first non-finite number (NaN, inf) inside ``value``."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return where
-    if isinstance(value, dict):
-        for k, v in value.items():
-            hit = _non_finite(v, f"{where}.{k}" if where else str(k))
-            if hit is not None:
-                return hit
-    if isinstance(value, (list, tuple)):
-        for i, v in enumerate(value):
-            hit = _non_finite(v, f"{where}[{i}]")
-            if hit is not None:
-                return hit
-    return None
-
-
-def _lookup(meta: dict, dotted: str) -> Any:
-    v: Any = meta
-    for part in re.split(r"\.|(?=\[)", dotted):
-        v = v[int(part[1:-1])] if part.startswith("[") else v[part]
-    return v
-
-
-def validate_meta(meta: Any, path: str | Path = "<log>") -> None:
-    """Check the metadata keys, their types, that every number in it is finite, and the euler
-    sequences / constants objects."""
-    if not isinstance(meta, dict):
-        raise _err(path, "metadata: expected a JSON object")
-    bad = _non_finite(meta, "")
-    if bad is not None:
-        raise _err(
-            path,
-            f"metadata key {bad!r}: value {_lookup(meta, bad)!r} is not a finite number "
-            "(NaN/inf not allowed in the metadata)",
-        )
-    missing = [k for k in REQUIRED_META if k not in meta]
-    if missing:
-        raise _err(path, f"metadata: missing required key(s) {', '.join(missing)}")
-    known = set(REQUIRED_META) | set(OPTIONAL_META)
-    unknown = [k for k in meta if k not in known and not str(k).startswith(EXTRA_PREFIX)]
-    if unknown:
-        raise _err(
-            path,
-            f"metadata: unknown key(s) {', '.join(map(str, unknown))}; allowed: "
-            f"{', '.join(sorted(known))} (or an {EXTRA_PREFIX!r} prefix for extras)",
-        )
-    for k, v in meta.items():
-        want = _META_TYPES.get(k)
-        if want is None:
-            continue
-        if isinstance(v, bool) or not isinstance(v, want):
-            raise _err(path, f"metadata key {k!r}: expected {want}, got {type(v).__name__}")
-    if meta["schema_version"] != SCHEMA_VERSION:
-        raise _err(
-            path,
-            f"metadata key 'schema_version': {meta['schema_version']} is not supported "
-            f"(this reader knows {SCHEMA_VERSION})",
-        )
-    if not _EPOCH_RE.match(meta["epoch_utc"]):
-        raise _err(
-            path,
-            f"metadata key 'epoch_utc': {meta['epoch_utc']!r} is not ISO 8601 UTC like "
-            "2007-11-20T00:00:00Z",
-        )
-    for frame, seq in meta["euler_sequences"].items():
-        if frame not in ("lvlh", "j2000"):
-            raise _err(path, f"metadata euler_sequences: unknown frame {frame!r} (lvlh, j2000)")
-        if seq not in EULER_SEQUENCES:
-            raise _err(
-                path,
-                f"metadata euler_sequences.{frame}: {seq!r} is not one of "
-                f"{', '.join(EULER_SEQUENCES)}",
-            )
-    for key in ("constants", "constants_end"):
-        if key not in meta:
-            continue
-        # the CONSTANT_KEYS are the ones LOG_SCHEMA.md names; a federate may log more
-        # (derived ellipsoid values, ...): they are compared too, so only the values are checked
-        for ck, cv in meta[key].items():
-            if isinstance(cv, bool) or not isinstance(cv, (int, float)) or not math.isfinite(cv):
-                raise _err(path, f"metadata {key}.{ck}: expected a finite number, got {cv!r}")
-
-
-def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>") -> None:
-    """Names, lengths, finiteness, strictly increasing time."""
-    if "t_s" not in columns:
-        bad_t = [c for c in columns if c == "t" or c.startswith("t_")]
-        hint = f" (found {bad_t[0]!r}: the time column must be 't_s', seconds)" if bad_t else ""
-        if bad_t:
-            check_column_name(bad_t[0], path)
-        raise _err(path, f"column 't_s': missing (time column required){hint}")
-    for name in columns:
-        check_column_name(name, path)
-    for name, arr in columns.items():
-        if np.ndim(arr) != 1:
-            raise _err(
-                path,
-                f"column {name!r}: a {np.ndim(arr)}-d array of shape {np.shape(arr)}; a column "
-                "must be a 1-d array with one value per row",
-            )
-    t = columns["t_s"]
-    n = len(t)
-    if n == 0:
-        raise _err(path, "no data rows")
-    for name, arr in columns.items():
-        if arr.shape != (n,):
-            raise _err(path, f"column {name!r}: {arr.shape[0]} values, expected {n} (as t_s)")
-        bad = np.flatnonzero(~np.isfinite(arr))
-        if bad.size:
-            i = int(bad[0])
-            where = f"t = {float(t[i])!r} s" if name != "t_s" else "time"
-            raise _err(
-                path,
-                f"row {i + 1} ({where}), column {name!r}: value {float(arr[i])!r} is not finite "
-                "(NaN/inf not allowed: leave the column out instead)",
-            )
-    dt = np.diff(t)
-    bad = np.flatnonzero(dt <= 0)
-    if bad.size:
-        i = int(bad[0]) + 1
-        kind = "duplicate" if dt[i - 1] == 0 else "decreasing"
-        raise _err(
-            path,
-            f"row {i + 1}, column 't_s': {kind} time {float(t[i])!r} s after {float(t[i - 1])!r} s "
-            "(rows must be strictly increasing in time)",
-        )
-    # completeness: a vector, matrix, quaternion or Euler triple is all or nothing (scalar
-    # lists such as the orbital elements may be logged in part)
-    for group, names, _unit, _frame in SCHEMA_GROUPS:
-        if not all(_COMPOUND.search(n) for n in names):
-            continue
-        present = [c for c in names if c in columns]
-        if present and len(present) != len(names):
-            miss = [c for c in names if c not in columns]
-            raise _err(
-                path,
-                f"column {miss[0]!r}: missing; group {group!r} has {', '.join(present)} "
-                f"but needs all of {', '.join(names)}",
-            )
-
-
-def validate_log(log: FederateLog, path: str | Path = "<log>") -> None:
-    validate_meta(log.meta, path)
-    validate_columns(log.columns, path)
 
 
 # --------------------------------------------------------------------------------------
@@ -417,6 +851,8 @@ atomic_write_text = write_text_atomic
 
 #: key of the CSV sidecar holding the SHA-256 of the CSV it describes (not log metadata)
 SIDECAR_HASH_KEY = "csv_sha256"
+#: Parquet key-value metadata key of the content hash (metadata JSON + every column's data)
+PARQUET_HASH_KEY = b"dyncomp_sha256"
 
 
 def _ordered(columns: dict[str, np.ndarray]) -> list[str]:
@@ -424,8 +860,22 @@ def _ordered(columns: dict[str, np.ndarray]) -> list[str]:
     return sorted(columns, key=lambda c: (order.get(c, len(order)), c))
 
 
+def content_sha256(meta_json: bytes, columns: list[tuple[str, np.ndarray]]) -> str:
+    """SHA-256 of a Parquet log's content: the metadata JSON as stored, then per column (in
+    file order) its UTF-8 name, a NUL byte and its values as little-endian float64."""
+    h = hashlib.sha256(b"dyncomp-log-content-v1\0")
+    h.update(len(meta_json).to_bytes(8, "little") + meta_json)
+    for name, arr in columns:
+        h.update(name.encode("utf-8", "surrogatepass") + b"\0")
+        h.update(np.ascontiguousarray(arr, dtype="<f8").tobytes())
+    return h.hexdigest()
+
+
 def write_log(log: FederateLog, path: str | Path) -> None:
-    """Validate and write ``log``: ``.parquet`` or ``.csv`` (+ ``<stem>.meta.json``); atomic."""
+    """Validate and write ``log``: ``.parquet`` or ``.csv`` (+ ``<stem>.meta.json``); atomic.
+
+    Parquet files carry page checksums (CRC32 of every data page) and the content hash
+    :func:`content_sha256` under the key ``dyncomp_sha256``; both are verified on reading."""
     path = Path(path)
     validate_log(log, path)
     names = _ordered(log.columns)
@@ -435,10 +885,14 @@ def write_log(log: FederateLog, path: str | Path) -> None:
         import pyarrow as pa
         import pyarrow.parquet as pq
 
-        table = pa.table({n: np.asarray(log.columns[n], dtype=np.float64) for n in names})
-        table = table.replace_schema_metadata({b"dyncomp": meta_json.encode("utf-8")})
+        arrays = [(n, np.asarray(log.columns[n], dtype=np.float64)) for n in names]
+        raw_meta = meta_json.encode("utf-8")
+        table = pa.table(dict(arrays))
+        table = table.replace_schema_metadata(
+            {b"dyncomp": raw_meta, PARQUET_HASH_KEY: content_sha256(raw_meta, arrays).encode()}
+        )
         with atomic_path(path) as tmp:
-            pq.write_table(table, tmp)
+            pq.write_table(table, tmp, write_page_checksum=True)
     elif suffix == ".csv":
         # the pair is written CSV first, sidecar last; the sidecar names the CSV's SHA-256, so
         # a CSV replaced without its sidecar (or an interrupted write) is refused on reading
@@ -461,35 +915,58 @@ def write_log(log: FederateLog, path: str | Path) -> None:
 # --------------------------------------------------------------------------------------
 
 
+def _load_json(raw: bytes | str, path: Path, what: str) -> Any:
+    """JSON text -> value; every way it can be bad is an input error naming ``what``."""
+    try:
+        text = raw.decode("utf-8") if isinstance(raw, bytes) else raw
+        return json.loads(text.removeprefix("\ufeff"))
+    except UnicodeDecodeError as e:
+        raise _err(path, f"{what}: not UTF-8 text ({e})") from None
+    except json.JSONDecodeError as e:
+        raise _err(
+            path, f"{what}: not valid JSON (line {e.lineno}, column {e.colno}: {e.msg})"
+        ) from None
+    except (ValueError, RecursionError) as e:  # e.g. an integer of more than 4300 digits
+        raise _err(path, f"{what}: not usable JSON ({str(e)[:120]})") from None
+
+
 def _read_parquet(path: Path) -> tuple[dict[str, np.ndarray], Any]:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
+    # a damaged Parquet file can fail in pyarrow in many ways (ArrowException, OSError, and
+    # for garbled names or metadata UnicodeDecodeError, ValueError, ...): all are input errors
     try:
-        table = pq.read_table(path)
-    except (pa.ArrowException, OSError) as e:
-        try:
-            names = pq.ParquetFile(path).schema_arrow.names
-        except (pa.ArrowException, OSError):
-            names = []
-        dup = sorted({n for n in names if names.count(n) > 1})
-        if dup:
-            raise _err(
-                path,
-                f"duplicate column {dup[0]!r} (it appears {names.count(dup[0])} times; "
-                "every column name must be unique)",
-            ) from None
-        raise _err(path, f"not a readable Parquet file (truncated or garbled?): {e}") from None
-    raw = (table.schema.metadata or {}).get(b"dyncomp")
+        pf = pq.ParquetFile(path, page_checksum_verification=True)
+        kv = pf.metadata.metadata or {}
+        names_raw = [pf.metadata.schema.column(i).path for i in range(pf.metadata.num_columns)]
+    except UnicodeDecodeError as e:
+        raise _err(path, f"a column name or the metadata is not UTF-8 text ({e})") from None
+    except Exception as e:
+        raise _err(
+            path, f"not a readable Parquet file (truncated or garbled?): {str(e)[:200]}"
+        ) from None
+    dup = sorted({n for n in names_raw if names_raw.count(n) > 1})
+    if dup:
+        raise _err(
+            path,
+            f"duplicate column {dup[0]!r} (it appears {names_raw.count(dup[0])} times; "
+            "every column name must be unique)",
+        )
+    raw = kv.get(b"dyncomp")
     if raw is None:
         raise _err(path, "Parquet key-value metadata has no 'dyncomp' entry (the log metadata)")
+    meta = _load_json(raw, path, "metadata 'dyncomp'")
     try:
-        meta = json.loads(raw.decode("utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError) as e:
-        raise _err(path, f"metadata 'dyncomp': not valid JSON ({e})") from None
+        table = pf.read()
+    except UnicodeDecodeError as e:
+        raise _err(path, f"a column name is not UTF-8 text ({e})") from None
+    except Exception as e:
+        what = "damaged data (page checksum or decoding failed)"
+        raise _err(path, f"not a readable Parquet file: {what}: {str(e)[:200]}") from None
     columns: dict[str, np.ndarray] = {}
-    for name in table.column_names:
-        col = table.column(name)
+    arrays: list[tuple[str, np.ndarray]] = []
+    for name, col in zip(table.column_names, table.columns, strict=True):
         if not (pa.types.is_floating(col.type) or pa.types.is_integer(col.type)):
             check_column_name(name, path)
             raise _err(
@@ -497,22 +974,64 @@ def _read_parquet(path: Path) -> tuple[dict[str, np.ndarray], Any]:
                 f"column {name!r}: type {col.type} is not numeric (store float64 values)",
             )
         if col.null_count:
-            arr = col.to_numpy(zero_copy_only=False)
             i = int(np.flatnonzero(col.is_null().to_numpy(zero_copy_only=False))[0])
-            del arr
             raise _err(path, f"row {i + 1}, column {name!r}: empty (null) cell")
-        columns[name] = np.asarray(col.to_numpy(zero_copy_only=False), dtype=np.float64)
+        arr = np.asarray(col.to_numpy(zero_copy_only=False), dtype=np.float64)
+        arrays.append((name, arr))
+        columns[name] = arr
+    want = kv.get(PARQUET_HASH_KEY)
+    if want is not None:
+        got = content_sha256(raw, arrays)
+        if want != got.encode():
+            raise _err(
+                path,
+                f"content hash mismatch: the data and metadata hash to {got} but the file "
+                f"records {want[:64].decode('ascii', 'replace')!r}: the file is damaged "
+                "(bit flips, a partial copy) or was edited; write it again",
+            )
     return columns, meta
+
+
+def _decode_text(raw: bytes, path: Path) -> str:
+    """UTF-8 (a leading byte-order mark is accepted) without NUL bytes."""
+    try:
+        text = raw.decode("utf-8").removeprefix("\ufeff")
+    except UnicodeDecodeError as e:
+        line = raw[: e.start].count(b"\n") + 1
+        raise _err(path, f"line {line}: not UTF-8 text (garbled or binary file?): {e}") from None
+    if "\x00" in text:
+        line = text[: text.index("\x00")].count("\n") + 1
+        where = "header line 1" if line == 1 else f"row {line - 1} (line {line})"
+        raise _err(path, f"{where}: contains NUL bytes (garbled or binary file)")
+    return text
+
+
+def csv_rows(text: str, path: Path) -> list[tuple[int, list[str]]]:
+    """(line number in the file, cells) of every CSV record; csv errors name the line."""
+    out = []
+    reader = csv.reader(text.splitlines())
+    try:
+        for row in reader:
+            out.append((reader.line_num, row))
+    except csv.Error as e:
+        raise _err(path, f"line {reader.line_num + 1}: unreadable CSV ({e})") from None
+    return out
+
+
+def parse_number(cell: str) -> float:
+    """A CSV cell as float; ValueError unless plain ASCII decimal notation (float() alone
+    also reads '1_0', full-width and other Unicode digits)."""
+    s = cell.strip()
+    if not s.isascii() or "_" in s:
+        raise ValueError(s)
+    return float(s)
 
 
 def _read_csv(path: Path) -> tuple[dict[str, np.ndarray], Any]:
     side = sidecar_path(path)
     if not side.is_file():
         raise _err(path, f"metadata sidecar {side.name} not found beside the CSV")
-    try:
-        meta = json.loads(side.read_text(encoding="utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError) as e:
-        raise _err(side, f"not valid JSON ({e})") from None
+    meta = _load_json(side.read_bytes(), side, "sidecar")
     raw = path.read_bytes()
     if isinstance(meta, dict) and SIDECAR_HASH_KEY in meta:
         # written by write_log: the sidecar must describe this very CSV (optional for
@@ -523,87 +1042,105 @@ def _read_csv(path: Path) -> tuple[dict[str, np.ndarray], Any]:
             raise _err(
                 path,
                 f"the CSV's SHA-256 is {got} but its sidecar {side} was written for a CSV "
-                f"with SHA-256 {want}: the pair is inconsistent (one file replaced without "
-                "the other, or an interrupted write); write both again",
+                f"with SHA-256 {str(want)[:64]}: the pair is inconsistent (one file replaced "
+                "without the other, or an interrupted write); write both again",
             )
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as e:
-        raise _err(path, f"not UTF-8 text (garbled or binary file?): {e}") from None
-    if "\x00" in text:
-        line = text[: text.index("\x00")].count("\n")
-        where = "header line" if line == 0 else f"row {line}"
-        raise _err(path, f"{where}: contains NUL bytes (garbled or binary file)")
-    rows = list(csv.reader(text.splitlines()))
-    if not rows or not rows[0]:
+    text = _decode_text(raw, path)
+    rows = [(ln, r) for ln, r in csv_rows(text, path) if r]
+    if not rows:
         raise _err(path, "empty file (no header line)")
-    header = [h.strip() for h in rows[0]]
+    head_line, head = rows[0]
+    header = [h.strip() for h in head]
     seen: set[str] = set()
     for j, h in enumerate(header):
         if not h:
-            raise _err(path, f"header: column {j + 1} has no name")
+            raise _err(path, f"header (line {head_line}): column {j + 1} has no name")
         if h in seen:
-            raise _err(path, f"header: column {h!r} appears twice")
+            raise _err(path, f"header (line {head_line}): column {h!r} appears twice")
         seen.add(h)
     for h in header:
         check_column_name(h, path)
     data = rows[1:]
-    while data and not any(c.strip() for c in data[-1]):
+    while data and not any(c.strip() for c in data[-1][1]):
         data.pop()
     ncol = len(header)
     values = np.empty((len(data), ncol), dtype=np.float64)
-    for i, row in enumerate(data):
+    for i, (line, row) in enumerate(data):
         if len(row) != ncol:
             last = "; the file looks truncated" if i == len(data) - 1 else ""
             col = header[min(len(row), ncol - 1)]
             raise _err(
                 path,
-                f"row {i + 1}, column {col!r}: {len(row)} cells, expected {ncol}{last}",
+                f"row {i + 1}, column {col!r}: {len(row)} cells, expected {ncol}{last} "
+                f"(line {line})",
             )
         for j, cell in enumerate(row):
-            s = cell.strip()
             try:
-                if "_" in s:  # float() reads "1_0" as 10.0: not a CSV number
-                    raise ValueError(s)
-                v = float(s)
+                values[i, j] = parse_number(cell)
             except ValueError:
                 raise _err(
-                    path, f"row {i + 1}, column {header[j]!r}: {cell!r} is not a number"
+                    path,
+                    f"row {i + 1}, column {header[j]!r}: {cell[:40]!r} is not a number "
+                    f"(line {line})",
                 ) from None
-            values[i, j] = v
     columns = {h: values[:, j].copy() for j, h in enumerate(header)}
     return columns, meta
+
+
+def check_input_file(path: Path) -> None:
+    """Refuse a path that is missing, a folder, or not a regular file (a FIFO would block)."""
+    try:
+        st = path.stat()
+    except FileNotFoundError:
+        raise _err(path, "file not found") from None
+    except OSError as e:
+        raise _err(path, f"cannot read: {e.strerror or e}") from None
+    if stat.S_ISDIR(st.st_mode):
+        raise _err(path, "is a folder, not a log file")
+    if not stat.S_ISREG(st.st_mode):
+        kind = "a FIFO (named pipe)" if stat.S_ISFIFO(st.st_mode) else "not a regular file"
+        raise _err(path, f"is {kind}; give a log file (.parquet or .csv)")
 
 
 def read_log(path: str | Path) -> FederateLog:
     """Read and fully validate a federate log (.parquet, or .csv + sidecar)."""
     path = Path(path)
-    if not path.is_file():
-        raise _err(path, "file not found")
+    check_input_file(path)
     suffix = path.suffix.lower()
     if suffix == ".parquet":
         columns, meta = _read_parquet(path)
     elif suffix == ".csv":
+        if sidecar_path(path).exists():
+            check_input_file(sidecar_path(path))
         columns, meta = _read_csv(path)
     else:
         raise _err(path, f"unknown log format {path.suffix!r}: use .parquet or .csv")
-    validate_meta(meta, path)
-    validate_columns(columns, path)
-    return FederateLog(columns=columns, meta=meta, source=str(path))
+    log = FederateLog(columns=columns, meta=meta, source=str(path))
+    validate_log(log, path)
+    return log
 
 
 __all__ = [
     "COLUMNS",
+    "COLUMN_INFO",
     "CONSTANT_KEYS",
+    "SCHEMA",
     "SCHEMA_GROUPS",
+    "ColumnError",
     "FederateLog",
+    "ImportInfo",
+    "LogMeta",
+    "SchemaGroup",
+    "UnsetAtT0",
     "atomic_write_bytes",
     "atomic_write_text",
     "check_column_name",
+    "content_sha256",
     "mat_columns",
     "read_log",
     "sidecar_path",
     "validate_log",
+    "validate_meta",
     "vec_columns",
     "write_log",
 ]
