@@ -690,7 +690,7 @@ def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>")
                 path,
                 i,
                 "q_j2000_body_s",
-                f"quaternion norm {norm[i]!r} is not 1 (tolerance {QUAT_NORM_TOL:g}): not an "
+                f"quaternion norm {float(norm[i])!r} is not 1 (tolerance {QUAT_NORM_TOL:g}): not an "
                 "attitude",
                 f"t = {float(t[i])!r} s",
             )

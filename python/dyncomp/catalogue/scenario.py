@@ -249,6 +249,9 @@ def _load_toml(path: Path) -> dict[str, Any]:
         raise DyncompInputError(f"{path}: file not found") from None
     except tomllib.TOMLDecodeError as exc:
         raise DyncompInputError(f"{path}: not valid TOML: {exc}") from None
+    except UnicodeDecodeError as exc:
+        line = path.read_bytes()[: exc.start].count(b"\n") + 1
+        raise DyncompInputError(f"{path}: line {line}: not UTF-8 text ({exc.reason})") from None
 
 
 @cache

@@ -15,7 +15,7 @@ from math import factorial
 
 import numpy as np
 
-from dyncomp.compare.rotations import mat_to_quat, quat_to_mat, slerp
+from dyncomp.compare.rotations import mat_to_quat, quat_to_mat, quiet, slerp
 from dyncomp.logio import FederateLog, mat_columns, vec_columns
 
 TIME_TOL_S = 1e-9
@@ -97,6 +97,7 @@ def _nodes(k: int, n: int, ok: np.ndarray, want: int = 4) -> np.ndarray:
     return np.arange(lo, hi + 1)
 
 
+@quiet
 def interpolate_log(log: FederateLog, tau: np.ndarray, skip_cols: set[str] | None = None):
     """Interpolate ``log`` onto times ``tau`` (inside its span); returns (columns, kept_mask,
     notes). Columns in ``skip_cols`` (e.g. flagged unset at t = 0) are not used as derivatives.
@@ -202,6 +203,7 @@ def _median_step(t: np.ndarray) -> float:
     return float(np.median(np.diff(t))) if len(t) > 1 else np.inf
 
 
+@quiet
 def align(a: FederateLog, b: FederateLog, unset_a: set[str], unset_b: set[str]):
     """Both logs on common times: returns (cols_a, cols_b, info dict)."""
     ia, ib = common_time_indices(a.t, b.t)

@@ -19,6 +19,7 @@ from dyncomp.compare.rotations import (
     lvlh_matrix,
     mat_to_euler,
     quat_to_mat,
+    quiet,
     rotation_angle,
     wrap_pi,
 )
@@ -250,6 +251,7 @@ METRICS: dict[str, Callable] = {
 for _frame in ("j2000", "lvlh"):
     for _s in SHORT_SEQUENCES:
         METRICS[f"attitude_euler_{_frame}_{_s}_per_axis"] = euler_metric(_frame, _s)
+METRICS = {k: quiet(f) for k, f in METRICS.items()}
 
 
 def constants_metric(ma: dict, mb: dict) -> tuple[float, dict]:
@@ -290,4 +292,7 @@ def constants_unchanged_metric(ma: dict, mb: dict) -> tuple[float, dict]:
     return worst_v, det
 
 
-META_METRICS = {"constants": constants_metric, "constants_unchanged": constants_unchanged_metric}
+META_METRICS = {
+    "constants": quiet(constants_metric),
+    "constants_unchanged": quiet(constants_unchanged_metric),
+}

@@ -9,7 +9,27 @@ All functions work on stacks: q (n, 4), T (n, 3, 3).
 
 from __future__ import annotations
 
+import functools
+import warnings
+from collections.abc import Callable
+from typing import Any
+
 import numpy as np
+
+
+def quiet(fn: Callable[..., Any]) -> Callable[..., Any]:
+    """Run ``fn`` with numpy's floating-point warnings (overflow, invalid, divide by zero,
+    all-NaN slices) silenced: a degenerate input shows as NaN/inf in the result, which the
+    engine reports, never as a RuntimeWarning on stderr."""
+
+    @functools.wraps(fn)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            return fn(*args, **kwargs)
+
+    return wrapper
+
 
 #: sequence name -> axes (0 = x/roll, 1 = y/pitch, 2 = z/yaw), in sequence order
 SEQUENCE_AXES = {
@@ -22,6 +42,7 @@ SHORT_SEQUENCES = {"rpy": "roll_pitch_yaw", "pyr": "pitch_yaw_roll", "ypr": "yaw
 AXIS_NAMES = ("roll", "pitch", "yaw")
 
 
+@quiet
 def quat_to_mat(q: np.ndarray) -> np.ndarray:
     """T = (s² − v·v) I + 2 v vᵀ + 2 s [v]ₓ for q = [s, v] (left transformation; COLUMNS.md),
     [v]ₓ the cross-product matrix ([v]ₓ w = v × w)."""
@@ -42,6 +63,7 @@ def quat_to_mat(q: np.ndarray) -> np.ndarray:
     return T
 
 
+@quiet
 def mat_to_quat(T: np.ndarray) -> np.ndarray:
     """Inverse of :func:`quat_to_mat` (Shepperd's choice of the largest component), s >= 0."""
     T = np.asarray(T, dtype=float)
@@ -98,6 +120,7 @@ def euler_to_mat(angles: np.ndarray, sequence: str) -> np.ndarray:
     return passive_rot(ax[2], a[:, 2]) @ passive_rot(ax[1], a[:, 1]) @ passive_rot(ax[0], a[:, 0])
 
 
+@quiet
 def mat_to_euler(T: np.ndarray, sequence: str) -> np.ndarray:
     """Euler angles (n, 3), in sequence order, of T = M_k(a3) M_j(a2) M_i(a1).
 
@@ -114,6 +137,7 @@ def mat_to_euler(T: np.ndarray, sequence: str) -> np.ndarray:
     return np.column_stack([a1, a2, a3])
 
 
+@quiet
 def lvlh_matrix(r: np.ndarray, v: np.ndarray) -> np.ndarray:
     """T_ref_to_lvlh (rows x, y, z): z = −r/|r|, y = −h/|h|, x = y × z (SCENARIOS.md 10.2)."""
     z = -r / np.linalg.norm(r, axis=1)[:, None]
@@ -128,12 +152,14 @@ def wrap_pi(a: np.ndarray) -> np.ndarray:
     return (np.asarray(a) + np.pi) % (2 * np.pi) - np.pi
 
 
+@quiet
 def rotation_angle(Ta: np.ndarray, Tb: np.ndarray) -> np.ndarray:
     """Angle [rad] of the single rotation taking attitude B to attitude A (from Ta Tbᵀ)."""
     q = mat_to_quat(Ta @ np.swapaxes(Tb, 1, 2))
     return 2.0 * np.arctan2(np.linalg.norm(q[:, 1:], axis=1), np.abs(q[:, 0]))
 
 
+@quiet
 def slerp(q0: np.ndarray, q1: np.ndarray, u: float) -> np.ndarray:
     """Spherical linear interpolation between unit quaternions, with sign continuity."""
     d = float(np.dot(q0, q1))

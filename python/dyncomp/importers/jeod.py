@@ -18,15 +18,28 @@ comparison then accepts that the common rows do not cover every log time of the 
 
 from __future__ import annotations
 
-import csv
 import math
+import re
 from pathlib import Path
 
 import numpy as np
 
 from dyncomp import DyncompInputError
 from dyncomp.compare.align import common_time_indices
-from dyncomp.logio import SCHEMA_VERSION, FederateLog, mat_columns, validate_log, vec_columns
+from dyncomp.logio import (
+    COLUMN_INFO,
+    SCHEMA_VERSION,
+    ColumnError,
+    FederateLog,
+    _decode_text,
+    check_input_file,
+    csv_rows,
+    mat_columns,
+    parse_number,
+    validate_columns,
+    validate_log,
+    vec_columns,
+)
 
 JEOD_FEDERATE = "jeod"
 JEOD_VERSION = "5.x (as built, GGM05C)"
@@ -93,25 +106,91 @@ _DERIV_GROUPS = {
 }
 
 
-def _read_trick_csv(path: Path) -> tuple[list[str], np.ndarray]:
-    """Header names (units in braces dropped) and the data; blank lines are skipped, and every
-    message names the file's own line number."""
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise DyncompInputError(f"{path}: file not found") from None
-    except UnicodeDecodeError as e:
-        raise DyncompInputError(f"{path}: not UTF-8 text ({e})") from None
-    numbered = [
-        (line_no, row)
-        for line_no, row in enumerate(csv.reader(text.splitlines()), start=1)
-        if any(c.strip() for c in row)
-    ]
+#: Trick's unit spellings (``name {unit}`` in the header of a DRAscii CSV; older Trick wrote
+#: "M" for metres, "d" for degrees, "r" for radians, "--" for no unit; Trick 17+ writes
+#: udunits names) -> the same unit for pint. A unit not listed is refused, never guessed.
+TRICK_UNITS: dict[str, str] = {
+    "--": "dimensionless",
+    "1": "dimensionless",
+    "s": "second",
+    "sec": "second",
+    "ms": "millisecond",
+    "min": "minute",
+    "hr": "hour",
+    "day": "day",
+    "m": "meter",
+    "M": "meter",
+    "km": "kilometer",
+    "ft": "foot",
+    "m/s": "meter/second",
+    "M/s": "meter/second",
+    "km/s": "kilometer/second",
+    "ft/s": "foot/second",
+    "m/s2": "meter/second**2",
+    "M/s2": "meter/second**2",
+    "m/s^2": "meter/second**2",
+    "km/s2": "kilometer/second**2",
+    "ft/s2": "foot/second**2",
+    "r": "radian",
+    "rad": "radian",
+    "d": "degree",
+    "deg": "degree",
+    "degree": "degree",
+    "r/s": "radian/second",
+    "rad/s": "radian/second",
+    "d/s": "degree/second",
+    "deg/s": "degree/second",
+    "degree/s": "degree/second",
+    "r/s2": "radian/second**2",
+    "rad/s2": "radian/second**2",
+    "d/s2": "degree/second**2",
+    "deg/s2": "degree/second**2",
+    "degree/s2": "degree/second**2",
+    "N": "newton",
+    "kN": "kilonewton",
+    "lbf": "pound_force",
+    "N*m": "newton*meter",
+    "N.m": "newton*meter",
+    "N-m": "newton*meter",
+    "kg/m3": "kilogram/meter**3",
+    "kg/m^3": "kilogram/meter**3",
+    "K": "kelvin",
+}
+
+_UNIT_RE = re.compile(r"^(.*?)\s*\{([^{}]*)\}\s*$")
+_UREG = None
+
+
+def _ureg():
+    global _UREG
+    if _UREG is None:
+        import pint
+
+        _UREG = pint.UnitRegistry()
+    return _UREG
+
+
+def _split_unit(cell: str) -> tuple[str, str | None]:
+    """``"r_x {km}"`` -> ("r_x", "km"); a name without braces has no unit."""
+    m = _UNIT_RE.match(cell.strip())
+    if m is None:
+        return cell.strip(), None
+    return m.group(1).strip(), m.group(2).strip()
+
+
+def _read_trick_csv(path: Path) -> tuple[list[str], list[str | None], np.ndarray, list[int]]:
+    """Header names, their ``{unit}`` annotations (None where absent), the data and the
+    file's line number of every data row; blank lines are skipped, a UTF-8 byte-order mark
+    is accepted, and every message names the file's own line number and column."""
+    check_input_file(path)
+    text = _decode_text(path.read_bytes(), path)
+    numbered = [(ln, row) for ln, row in csv_rows(text, path) if any(c.strip() for c in row)]
     if not numbered:
         raise DyncompInputError(f"{path}: empty file")
     head_line, head_row = numbered[0]
-    # Trick headers may carry units in braces: "name {unit}"; keep the name only
-    header = [h.strip().split(" {")[0].strip() for h in head_row]
+    split = [_split_unit(h) for h in head_row]
+    header = [h for h, _ in split]
+    units = [u for _, u in split]
     first: dict[str, int] = {}
     for j, h in enumerate(header):
         if h in first:
@@ -120,9 +199,16 @@ def _read_trick_csv(path: Path) -> tuple[list[str], np.ndarray]:
                 f"{first[h] + 1} and {j + 1}); every column name must be unique"
             )
         first[h] = j
+    if len(numbered) == 1:
+        raise DyncompInputError(
+            f"{path}: header (line {head_line}) but no data rows: the log is empty (the run "
+            "wrote no row, or the file was cut after its header)"
+        )
     data = np.empty((len(numbered) - 1, len(header)))
+    lines = []
     for i, (line_no, row) in enumerate(numbered[1:]):
         where = f"line {line_no} (data row {i + 1})"
+        lines.append(line_no)
         if len(row) != len(header):
             raise DyncompInputError(
                 f"{path}: {where}, column {header[min(len(row), len(header) - 1)]!r}: "
@@ -130,14 +216,58 @@ def _read_trick_csv(path: Path) -> tuple[list[str], np.ndarray]:
             )
         for j, c in enumerate(row):
             try:
-                if "_" in c:  # float() reads "1_0" as 10.0
-                    raise ValueError(c)
-                data[i, j] = float(c)
+                data[i, j] = parse_number(c)
             except ValueError:
                 raise DyncompInputError(
-                    f"{path}: {where}, column {header[j]!r}: {c!r} is not a number"
+                    f"{path}: {where}, column {header[j]!r}: {c[:40]!r} is not a number"
                 ) from None
-    return header, data
+    return header, units, data, lines
+
+
+def _convert_units(
+    path: Path, header: list[str], units: list[str | None], data: np.ndarray, targets: dict
+) -> list[dict]:
+    """Convert every annotated column to the unit its schema column wants (in place);
+    returns one record per column whose unit changed. ``targets``: JEOD name -> pint unit of
+    the schema column. Unknown units and units of the wrong dimension are refused."""
+    records = []
+    for j, (name, unit) in enumerate(zip(header, units, strict=True)):
+        if unit is None or name not in targets:
+            continue
+        pint_unit = TRICK_UNITS.get(unit)
+        if pint_unit is None:
+            raise DyncompInputError(
+                f"{path}: header (line 1), column {j + 1} {name!r}: unit {unit!r} is not one dyncomp "
+                f"knows "
+                f"(known Trick units: {', '.join(TRICK_UNITS)}); convert the column or ask "
+                "for the unit to be added to TRICK_UNITS"
+            )
+        want = targets[name]
+        if pint_unit == want:
+            continue
+        ureg = _ureg()
+        try:
+            factor = float(ureg.Quantity(1.0, pint_unit).to(want).magnitude)
+            offset = float(ureg.Quantity(0.0, pint_unit).to(want).magnitude)
+            if factor == 1.0 and offset == 0.0:
+                continue  # the same unit spelled differently
+            data[:, j] = ureg.Quantity(data[:, j], pint_unit).to(want).magnitude
+        except Exception as e:  # pint.DimensionalityError and friends
+            raise DyncompInputError(
+                f"{path}: header (line 1), column {j + 1} {name!r}: unit {unit!r} ({pint_unit}) "
+                f"cannot be "
+                f"converted to {want} ({type(e).__name__}); wrong unit for this column"
+            ) from None
+        records.append(
+            {
+                "column": name,
+                "from_unit": unit,
+                "pint_unit": pint_unit,
+                "to_unit": want,
+                "factor": factor,
+            }
+        )
+    return records
 
 
 def _check_scenario(scenario: str, path: Path) -> dict:
@@ -236,27 +366,86 @@ def _quat_continuity(t: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, list[int
     return q, flipped
 
 
+_SOURCE_MAPS: dict[str, dict[str, str]] = {
+    "state": _STATE_MAP,
+    "aero": _AERO_MAP,
+    "earth_rnp": {
+        **_RNP_SCALARS,
+        **{f"Tpfix{i}{j}": f"T_j2000_to_ecef_{i}{j}" for i in range(3) for j in range(3)},
+        # P, N, R are stored transposed: JEOD's M{j}{i} is the schema's M_{i}{j}
+        **{f"{m}{j}{i}": f"{m}_{i}{j}" for m in "PNR" for i in range(3) for j in range(3)},
+    },
+}
+
+
+def _units_note(units: list[str | None], records: list[dict]) -> str:
+    if all(u is None for u in units):
+        return (
+            "units: no {unit} annotations in the header; JEOD's documented units assumed (SI, "
+            "eq_equi in seconds of time)"
+        )
+    if not records:
+        return "units: every {unit} annotation is already the schema's unit; nothing converted"
+    return "units converted (pint): " + ", ".join(
+        f"{r['column']} {r['from_unit']} -> {r['to_unit']} (x {r['factor']!r})" for r in records
+    )
+
+
+def _source_error(
+    e: ColumnError, path: Path, lines: list[int], src_to_dst: dict[str, str]
+) -> DyncompInputError:
+    """A value error of the imported columns, worded with the file's line and JEOD column."""
+    src = next((k for k, v in src_to_dst.items() if v == e.column), e.column)
+    if e.row is None or e.row >= len(lines):
+        return DyncompInputError(f"{path}: column {src!r} ({e.column}): {e.problem}")
+    return DyncompInputError(
+        f"{path}: line {lines[e.row]} (data row {e.row + 1}), column {src!r} (schema "
+        f"{e.column}): {e.problem}"
+    )
+
+
+def _validate_source(
+    cols: dict[str, np.ndarray], path: Path, lines: list[int], src_to_dst: dict[str, str]
+) -> None:
+    try:
+        validate_columns(cols, path)
+    except ColumnError as e:
+        raise _source_error(e, path, lines, src_to_dst) from None
+
+
 def import_jeod_csv(path: str | Path, scenario: str, kind: str | None = None) -> FederateLog:
     """Import one JEOD SIM_dyncomp ASCII log; ``kind`` None = detect from the header."""
     path = Path(path)
     if not scenario or not isinstance(scenario, str):
         raise DyncompInputError(f"{path}: a scenario id is required (e.g. RUN_3B)")
     logging = _check_scenario(scenario, path)
-    header, data = _read_trick_csv(path)
+    header, units, data, lines = _read_trick_csv(path)
     detected = detect_kind(header, path)
     if kind is not None and kind != detected:
         raise DyncompInputError(
             f"{path}: kind {kind!r} requested but the header is that of a {detected!r} log"
         )
     kind = detected
+    src_to_dst = _SOURCE_MAPS[kind]
+    targets = {src: COLUMN_INFO[dst].pint_unit for src, dst in src_to_dst.items()}
+    eq_unit = units[header.index("eq_equi")] if "eq_equi" in header else None
+    eq_as_angle = eq_unit in ("r", "rad", "d", "deg", "degree")
+    if "eq_equi" in targets:
+        # JEOD logs the equation of the equinoxes in seconds of time: a time unit converts to
+        # seconds (then x 2 pi / 86400 below), an angle unit straight to radians
+        targets["eq_equi"] = "radian" if eq_as_angle else "second"
+    unit_records = _convert_units(path, header, units, data, targets)
     raw = {h: data[:, j] for j, h in enumerate(header)}
     meta = _base_meta(scenario, path, kind)
     conv: list[str] = meta["import"]["conversions"]
+    conv.append(_units_note(units, unit_records))
+    meta["import"]["unit_conversions"] = unit_records
     cols: dict[str, np.ndarray] = {}
     if kind == "state":
         for src, dst in _STATE_MAP.items():
             cols[dst] = raw[src].copy()
-        conv.append("column renames to schema names (units already SI)")
+        conv.append("column renames to schema names")
+        _validate_source(cols, path, lines, src_to_dst)
         q = np.column_stack([cols[f"q_j2000_body_{c}"] for c in "sxyz"])
         q, flipped = _quat_continuity(cols["t_s"], q)
         for k, c in enumerate("sxyz"):
@@ -305,8 +494,9 @@ def import_jeod_csv(path: str | Path, scenario: str, kind: str | None = None) ->
     else:  # earth_rnp
         for src, dst in _RNP_SCALARS.items():
             cols[dst] = raw[src].copy()
-        cols["eqeq_rad"] = cols["eqeq_rad"] * SEC_OF_TIME_TO_RAD
-        conv.append("eq_equi: seconds of time -> rad (x 2*pi/86400)")
+        if not eq_as_angle:
+            cols["eqeq_rad"] = cols["eqeq_rad"] * SEC_OF_TIME_TO_RAD
+            conv.append("eq_equi: seconds of time -> rad (x 2*pi/86400)")
         for i in range(3):
             for j in range(3):
                 cols[f"T_j2000_to_ecef_{i}{j}"] = raw[f"Tpfix{i}{j}"].copy()
@@ -316,6 +506,8 @@ def import_jeod_csv(path: str | Path, scenario: str, kind: str | None = None) ->
         conv.append("P, N, R: JEOD stores them transposed -> transposed back to conventional")
         conv.append("Tpfix -> T_j2000_to_ecef unchanged (already conventional, J2000 -> ECEF)")
         conv.append("nut_lon -> dpsi_rad, nut_obl -> deps_rad, theta_gast -> gast_rad")
+    if kind != "state":
+        _validate_source(cols, path, lines, src_to_dst)
     sampling = _sampling(cols["t_s"], logging)
     if sampling is not None:
         meta["import"]["sampling"] = sampling
@@ -325,7 +517,10 @@ def import_jeod_csv(path: str | Path, scenario: str, kind: str | None = None) ->
             + ", ".join(f"{a:g}-{b:g} s" for a, b in sampling["windows_s"])
         )
     log = FederateLog(columns=cols, meta=meta, source=str(path))
-    validate_log(log, path)
+    try:
+        validate_log(log, path)
+    except ColumnError as e:
+        raise _source_error(e, path, lines, src_to_dst) from None
     return log
 
 
