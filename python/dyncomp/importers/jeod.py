@@ -178,9 +178,11 @@ def _split_unit(cell: str) -> tuple[str, str | None]:
     return m.group(1).strip(), m.group(2).strip()
 
 
-def _read_trick_csv(path: Path) -> tuple[list[str], list[str | None], np.ndarray, list[int]]:
+def _read_trick_csv(
+    path: Path,
+) -> tuple[list[str], list[str | None], np.ndarray, list[int], int]:
     """Header names, their ``{unit}`` annotations (None where absent), the data and the
-    file's line number of every data row; blank lines are skipped, a UTF-8 byte-order mark
+    file's line number of every data row and of the header; blank lines are skipped, a UTF-8 byte-order mark
     is accepted, and every message names the file's own line number and column."""
     check_input_file(path)
     text = _decode_text(path.read_bytes(), path)
@@ -221,11 +223,16 @@ def _read_trick_csv(path: Path) -> tuple[list[str], list[str | None], np.ndarray
                 raise DyncompInputError(
                     f"{path}: {where}, column {header[j]!r}: {c[:40]!r} is not a number"
                 ) from None
-    return header, units, data, lines
+    return header, units, data, lines, head_line
 
 
 def _convert_units(
-    path: Path, header: list[str], units: list[str | None], data: np.ndarray, targets: dict
+    path: Path,
+    header: list[str],
+    units: list[str | None],
+    data: np.ndarray,
+    targets: dict,
+    head_line: int = 1,
 ) -> list[dict]:
     """Convert every annotated column to the unit its schema column wants (in place);
     returns one record per column whose unit changed. ``targets``: JEOD name -> pint unit of
@@ -237,9 +244,8 @@ def _convert_units(
         pint_unit = TRICK_UNITS.get(unit)
         if pint_unit is None:
             raise DyncompInputError(
-                f"{path}: header (line 1), column {j + 1} {name!r}: unit {unit!r} is not one dyncomp "
-                f"knows "
-                f"(known Trick units: {', '.join(TRICK_UNITS)}); convert the column or ask "
+                f"{path}: header (line {head_line}), column {j + 1} {name!r}: unit {unit!r} is "
+                f"not one dyncomp knows (known Trick units: {', '.join(TRICK_UNITS)}); convert the column or ask "
                 "for the unit to be added to TRICK_UNITS"
             )
         want = targets[name]
@@ -254,9 +260,8 @@ def _convert_units(
             data[:, j] = ureg.Quantity(data[:, j], pint_unit).to(want).magnitude
         except Exception as e:  # pint.DimensionalityError and friends
             raise DyncompInputError(
-                f"{path}: header (line 1), column {j + 1} {name!r}: unit {unit!r} ({pint_unit}) "
-                f"cannot be "
-                f"converted to {want} ({type(e).__name__}); wrong unit for this column"
+                f"{path}: header (line {head_line}), column {j + 1} {name!r}: unit {unit!r} "
+                f"({pint_unit}) cannot be converted to {want} ({type(e).__name__}); wrong unit for this column"
             ) from None
         records.append(
             {
@@ -419,7 +424,7 @@ def import_jeod_csv(path: str | Path, scenario: str, kind: str | None = None) ->
     if not scenario or not isinstance(scenario, str):
         raise DyncompInputError(f"{path}: a scenario id is required (e.g. RUN_3B)")
     logging = _check_scenario(scenario, path)
-    header, units, data, lines = _read_trick_csv(path)
+    header, units, data, lines, head_line = _read_trick_csv(path)
     detected = detect_kind(header, path)
     if kind is not None and kind != detected:
         raise DyncompInputError(
@@ -434,7 +439,7 @@ def import_jeod_csv(path: str | Path, scenario: str, kind: str | None = None) ->
         # JEOD logs the equation of the equinoxes in seconds of time: a time unit converts to
         # seconds (then x 2 pi / 86400 below), an angle unit straight to radians
         targets["eq_equi"] = "radian" if eq_as_angle else "second"
-    unit_records = _convert_units(path, header, units, data, targets)
+    unit_records = _convert_units(path, header, units, data, targets, head_line)
     raw = {h: data[:, j] for j, h in enumerate(header)}
     meta = _base_meta(scenario, path, kind)
     conv: list[str] = meta["import"]["conversions"]
