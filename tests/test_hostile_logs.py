@@ -256,6 +256,7 @@ def test_D9_single_bit_flips_in_data_pages_are_input_errors(tmp_path, good):
     ref = read_log(good)
     caught = accepted_same = 0
     changed = []
+    first_refused = None
     for k in range(300):
         a, b = ranges[rng.integers(len(ranges))]
         pos = int(rng.integers(a, b))
@@ -268,6 +269,7 @@ def test_D9_single_bit_flips_in_data_pages_are_input_errors(tmp_path, good):
         except DyncompInputError as e:
             assert str(p) in str(e)
             caught += 1
+            first_refused = first_refused or p
             continue
         same = all(np.array_equal(back.columns[c], ref.columns[c]) for c in ref.columns)
         accepted_same += same
@@ -281,11 +283,7 @@ def test_D9_single_bit_flips_in_data_pages_are_input_errors(tmp_path, good):
     assert not changed
     assert caught + accepted_same == 300 and caught >= 240
     # and on the command line: exit 2 naming the file, never a verdict
-    p = tmp_path / "flip0.parquet"
-    if p.exists():
-        with pytest.raises(DyncompInputError):
-            read_log(p)
-        assert_input_error(cli("compare", p, good), str(p))
+    assert_input_error(cli("compare", first_refused, good), str(first_refused))
 
 
 def test_D9_content_hash_covers_the_metadata(tmp_path, good):
