@@ -112,6 +112,30 @@ def _gfc_seeds(_w: Path) -> list[tuple[dict[str, bytes], str]]:
     return [({n: (g / n).read_bytes()}, n) for n in ("GGM05C_8x8_truncated.gfc",)]
 
 
+def _ccsds_seeds(_w: Path) -> list[tuple[dict[str, bytes], str]]:
+    c = DATA / "ccsds"
+    names = ["RUN_2_orekit_gcrf.oem.kvn", "RUN_2_orekit_gcrf.oem.xml", "RUN_8A_orekit_gcrf.aem.kvn"]
+    return [({n: (c / n).read_bytes()}, n) for n in names]
+
+
+def _read_ccsds(p: Path):
+    from dyncomp.importers.ccsds import import_ccsds
+
+    return import_ccsds(p, p.name.split("_orekit")[0])
+
+
+def _trick_seeds(_w: Path) -> list[tuple[dict[str, bytes], str]]:
+    t = DATA / "trick"
+    names = ["log_DR_typesBINARY.trk", "log_DR_typesASCII_Master.csv"]
+    return [({n: (t / n).read_bytes()}, n) for n in names]
+
+
+def _read_trick(p: Path):
+    from dyncomp.importers.trick import read_trick
+
+    return read_trick(p)
+
+
 def _read_jeod(p: Path):
     from dyncomp.importers.jeod import import_jeod_csv
 
@@ -205,6 +229,8 @@ register(
 )
 register(Reader("scenario-toml", _toml_seeds, _read_toml))
 register(Reader("gfc", _gfc_seeds, _read_gfc))
+register(Reader("ccsds", _ccsds_seeds, _read_ccsds, compare=True))
+register(Reader("trick-trk", _trick_seeds, _read_trick))
 
 # --------------------------------------------------------------------------------------
 # mutations
@@ -453,7 +479,9 @@ def worker(conn, seed: int) -> None:
                 d.mkdir(exist_ok=True)
                 for fn, data in files.items():
                     (d / fn).write_bytes(data)
-                logs.append(r.read(d / main) if name == "jeod-csv" else read_log(d / main))
+                logs.append(
+                    read_log(d / main) if name in ("csv+sidecar", "parquet") else r.read(d / main)
+                )
             seed_logs[name] = logs
     conn.send("ready")
     while True:
@@ -501,6 +529,23 @@ def run(n: int, workers: int, seed: int, only: list[str], save: Path) -> dict:
     counts = {x: Counter() for x in names}
     pool = Pool(workers, seed)
     todo = iter(jobs)
+    t0 = time.perf_counter()
+    try:
+        _loop(pool, todo, counts, n, seed, save)
+    except KeyboardInterrupt:  # report what ran so far
+        print("interrupted: partial counts", file=sys.stderr)
+    for s in pool.slots:
+        try:
+            s[1].send(None)
+        except OSError:
+            pass
+        s[0].join(5)
+        if s[0].is_alive():
+            s[0].kill()
+    return {"counts": {k: dict(v) for k, v in counts.items()}, "seconds": time.perf_counter() - t0}
+
+
+def _loop(pool: Pool, todo, counts: dict, n: int, seed: int, save: Path) -> None:
     done, t0, last = 0, time.perf_counter(), time.perf_counter()
     active = True
     while active or any(s[2] is not None for s in pool.slots):
@@ -539,15 +584,6 @@ def run(n: int, workers: int, seed: int, only: list[str], save: Path) -> dict:
         if time.perf_counter() - last > 30:
             last = time.perf_counter()
             print(f"  {done}/{n} inputs, {done / (last - t0):.0f}/s", file=sys.stderr)
-    for s in pool.slots:
-        try:
-            s[1].send(None)
-        except OSError:
-            pass
-        s[0].join(5)
-        if s[0].is_alive():
-            s[0].kill()
-    return {"counts": {k: dict(v) for k, v in counts.items()}, "seconds": time.perf_counter() - t0}
 
 
 def _save(save: Path, job, seed: int, detail: str) -> None:
