@@ -600,6 +600,19 @@ def _save(save: Path, job, seed: int, detail: str) -> None:
     )
 
 
+def replay(folder: Path) -> int:
+    """Run every saved finding (``<reader>-<k>/`` with its input files) through its reader
+    in this process; prints the outcome of each, returns 1 if any still crashes."""
+    bad = 0
+    for d in sorted(p for p in folder.iterdir() if p.is_dir()):
+        name = d.name.rsplit("-", 1)[0]
+        main = (d / "outcome.txt").read_text().split("main ", 1)[1].split("\n", 1)[0].strip()
+        outcome, detail = _classify(REGISTRY[name], d / main, None)
+        bad += outcome == "crash"
+        print(f"{d.name}: {outcome}{(' ' + detail.strip().splitlines()[-1]) if detail else ''}")
+    return 1 if bad else 0
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--n", type=int, default=100000, help="number of inputs (all readers)")
@@ -608,7 +621,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--only", default="", help="comma-separated reader names")
     ap.add_argument("--save", default="fuzz-findings", help="folder for crashes and hangs")
     ap.add_argument("--json", help="write the counts as JSON here")
+    ap.add_argument("--replay", help="run the saved findings of this folder again and exit")
     a = ap.parse_args(argv)
+    if a.replay:
+        return replay(Path(a.replay))
     only = [x for x in a.only.split(",") if x]
     res = run(a.n, a.workers, a.seed, only, Path(a.save))
     print(f"{'reader':<15} {'inputs':>7} {'error':>7} {'accepted':>8} {'crash':>6} {'hang':>5}")

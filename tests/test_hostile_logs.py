@@ -406,3 +406,27 @@ def test_minor_stale_temp_files_are_cleaned_on_next_write(tmp_path):
     assert not dead.exists() and not old_legacy.exists()
     assert live.exists() and new_legacy.exists() and foreign.exists()
     assert clean_stale_temps(tmp_path) == []
+
+
+# ------------------------------------------------------------- found by the fuzz lane
+
+
+@pytest.mark.parametrize(
+    "value,want",
+    [
+        ("1.7976931348623157e308", "quaternion norm inf"),  # was a RuntimeWarning (overflow)
+        ("0.717e117043670277", "line 12"),  # was a hang: a 10**117043670277 fraction
+    ],
+)
+def test_fuzz_ccsds_aem_edge_numbers(tmp_path, data, value, want):
+    src = (data / "ccsds" / "RUN_8A_orekit_gcrf.aem.kvn").read_text().splitlines()
+    first = next(i for i, ln in enumerate(src) if ln[:4].isdigit() and len(ln.split()) == 5)
+    cells = src[first].split()
+    cells[2] = value
+    src[first] = " ".join(cells)
+    f = tmp_path / "RUN_8A_orekit_gcrf.aem.kvn"
+    f.write_text("\n".join(src) + "\n")
+    r = cli(
+        "import", "ccsds", f, "--scenario", "RUN_8A", "--out", tmp_path / "o.parquet", timeout=60
+    )
+    assert_input_error(r, str(f), f"line {first + 1}" if want.startswith("line") else want)

@@ -175,12 +175,19 @@ def _fraction_digits(frac: Fraction) -> str:
     return f"{int(frac * 10**k):0{k}d}".rstrip("0") if k else ""
 
 
+_DECIMAL = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE]([+-]?\d{1,12}))?")
+
+
 def decimal_scaled(text: str, factor_pow10: int) -> float:
     """``float(text) * 10**factor_pow10`` in exact decimal arithmetic (km -> m is exact on
     the printed digits). ValueError for a bad number."""
     s = text.strip()
-    if not s or "_" in s:
+    m = _DECIMAL.fullmatch(s)
+    if m is None:
         raise ValueError(text)
+    if m.group(1) and abs(int(m.group(1))) > 400:
+        # beyond the float range: no 10**1e11 fraction (a hang); inf or 0 like float()
+        return float(s) * 10.0**factor_pow10
     return float(Fraction(s) * Fraction(10) ** factor_pow10)
 
 

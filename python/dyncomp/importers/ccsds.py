@@ -667,11 +667,14 @@ def _aem_to_columns(
         qc = v[:, idx["QC"]]
         qv = v[:, [idx["Q1"], idx["Q2"], idx["Q3"]]]
         q = np.column_stack([qc, -qv if to_body else qv])
-        norm = np.linalg.norm(q, axis=1)
-        bad = np.flatnonzero(np.abs(norm - 1.0) > 1e-6)
+        with np.errstate(over="ignore", invalid="ignore"):  # 1e308 components: inf norm
+            norm = np.linalg.norm(q, axis=1)
+        bad = np.flatnonzero(~(np.abs(norm - 1.0) <= 1e-6))
         if bad.size:
             r = seg.rows[int(bad[0])]
-            raise _err(path, r.line, f"quaternion norm {norm[bad[0]]!r} is not 1 (|q| - 1 > 1e-6)")
+            raise _err(
+                path, r.line, f"quaternion norm {float(norm[bad[0]])!r} is not 1 (|q| - 1 > 1e-6)"
+            )
         conv.append(
             "quaternion (Q1, Q2, Q3, QC) with v_B = M(Q) v_A (CCSDS matrix) -> schema "
             + (
