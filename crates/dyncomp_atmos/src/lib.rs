@@ -10,9 +10,9 @@
 mod met;
 
 pub use met::{
-    met_atmosphere, met_atmosphere_cached, met_atmosphere_with, met_temperature_profile_k,
-    GeomagneticIndex, MetCache, MetFlavor, MetInputs, MetOptions, MetOutput, SolarAngles,
-    MET_TOP_ALTITUDE_M,
+    met_atmosphere, met_atmosphere_cached, met_atmosphere_fast, met_atmosphere_with,
+    met_temperature_profile_k, GeomagneticIndex, MetCache, MetFastCache, MetFlavor, MetInputs,
+    MetOptions, MetOutput, SolarAngles, MET_TOP_ALTITUDE_M,
 };
 
 /// The one error type of the atmosphere crate.

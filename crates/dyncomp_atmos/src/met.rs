@@ -7,6 +7,9 @@
 //! Internally altitudes are in km (the model's unit, TM table 1); inputs and outputs are SI.
 
 use crate::AtmosError;
+
+mod fast;
+pub use fast::{met_atmosphere_fast, MetFastCache};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 // ---------------------------------------------------------------------------------------
@@ -311,6 +314,23 @@ pub fn met_atmosphere_cached(
     inp: &MetInputs,
     opt: MetOptions,
 ) -> Result<MetOutput, AtmosError> {
+    let f = front(cache, inp, opt)?;
+    Ok(jacchia(f.z, f.lat, f.t_inf, &f.sun, opt.flavor, f.p_lower))
+}
+
+/// What one evaluation needs before the altitude integration: altitude [km], clamped
+/// latitude, T_inf (TM eqs. 19-25), the solar angles and the day's seasonal phase.
+struct Front {
+    z: f64,
+    lat: f64,
+    t_inf: f64,
+    sun: SolarAngles,
+    p_lower: f64,
+}
+
+/// The input checks, the day terms (from `cache`), the solar position and T_inf.
+#[inline(always)]
+fn front(cache: &mut MetCache, inp: &MetInputs, opt: MetOptions) -> Result<Front, AtmosError> {
     check_inputs(inp, opt)?;
     let z = inp.alt_geodetic_m / 1000.0;
     let lat = inp.lat_geodetic_rad.clamp(-FRAC_PI_2, FRAC_PI_2);
@@ -322,7 +342,13 @@ pub fn met_atmosphere_cached(
         MetFlavor::TmV2 => solar_angles_tm(inp.tjt_utc, day.doy, day_fraction, inp.lon_rad),
     };
     let t_inf = exospheric_local_k(inp, lat, &sun, opt) + day.dt_g + day.dt_s;
-    Ok(jacchia(z, lat, t_inf, &sun, opt.flavor, day.p_lower))
+    Ok(Front {
+        z,
+        lat,
+        t_inf,
+        sun,
+        p_lower: day.p_lower,
+    })
 }
 
 /// MET V2.0 evaluation with explicit options (TM secs. 3.1-3.5).
@@ -818,6 +844,21 @@ fn jacchia(
     flavor: MetFlavor,
     p_lower: f64,
 ) -> MetOutput {
+    jacchia_with(z, lat, t_inf, sun, flavor, p_lower, diffusion_integrals)
+}
+
+/// [`jacchia`] with the diffusion integrals (from 105 km, from 500 km) to `z` supplied by
+/// `diffusion` (TM eqs. 1-10, 26-31, 41-45); with [`diffusion_integrals`] it is [`jacchia`].
+#[inline(always)]
+fn jacchia_with(
+    z: f64,
+    lat: f64,
+    t_inf: f64,
+    sun: &SolarAngles,
+    flavor: MetFlavor,
+    p_lower: f64,
+    diffusion: impl FnOnce(f64, &Profile) -> (f64, f64),
+) -> MetOutput {
     let jeod = flavor == MetFlavor::Jeod;
     let prof = Profile::new(t_inf, flavor);
     let t_z = prof.temp(z);
@@ -847,7 +888,7 @@ fn jacchia(
     let mut m_mean = m1;
     if z > 105.0 {
         // Diffusion equation from 105 km (eq. 5).
-        let (sum_105, sum_500) = diffusion_integrals(z, &prof);
+        let (sum_105, sum_500) = diffusion(z, &prof);
         let i2 = sum_105 * 1000.0 / R_GAS;
         let ratio = t1 / t_z;
         for (k, nk) in n.iter_mut().enumerate().take(5) {

@@ -6,6 +6,7 @@
 //! RNP matrices: `rot3(a) * v` gives the components of `v` in a frame rotated by `a`
 //! about Z.
 
+pub mod cheb;
 pub mod repo_data;
 pub use repo_data::{data_dir, data_path, read_data};
 

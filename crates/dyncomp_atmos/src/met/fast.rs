@@ -1,0 +1,171 @@
+//! The fast-mode MET path: today's evaluation with the full-cell diffusion integrals of
+//! g/T (TM sec. 3.1.1, eq. 5), which depend on T_inf only, taken from piecewise Chebyshev
+//! interpolants in T_inf instead of being summed node by node (each node costs an
+//! arctangent, TM eq. 18). Everything else (input checks, day terms, solar position, T_inf,
+//! the partial cell, the barometric part, the species, the corrections) is the same code as
+//! [`met_atmosphere_cached`]. Not bit-identical to it: the integration test
+//! `met_fast_mode.rs` measures the difference (<= 1e-12 relative required).
+
+use super::{
+    cell_integral, diffusion_integrals, front, jacchia_with, AtmosError, MetCache, MetFlavor,
+    MetInputs, MetOptions, MetOutput, Profile, CELL_Z, N_CELLS,
+};
+use dyncomp_math::cheb;
+
+/// Lower end of the tabulated T_inf range [K]; T_inf outside [T_LO, T_HI) takes the
+/// node-by-node sums. MET's inputs give T_inf in about 380-3100 K (TM eqs. 19-25).
+pub(super) const T_LO: f64 = 350.0;
+/// Upper end of the tabulated T_inf range [K].
+pub(super) const T_HI: f64 = 2750.0;
+/// Width of one interpolation interval in T_inf [K].
+pub(super) const T_WIDTH: f64 = 200.0;
+/// Chebyshev nodes per interval (degree + 1).
+pub(super) const NT: usize = 16;
+const N_INTERVALS: usize = ((T_HI - T_LO) / T_WIDTH) as usize;
+/// Tables per interval: S_2..S_6 (sums of the full cells 2..K, K = 2..6, in km^-1 m s^-2
+/// K^-1 x km) and C_6 (cell 6 alone, the part of the 500-km integral below z's cell).
+const N_TABLES: usize = 6;
+
+type IntervalTables = [[f64; NT]; N_TABLES];
+
+/// The full-cell integrals of cells 2..6 for one T_inf, via the node table.
+pub(super) fn full_cells(t_inf: f64, flavor: MetFlavor) -> [f64; N_TABLES] {
+    let prof = Profile::new(t_inf, flavor);
+    let mut s = 0.0;
+    let mut out = [0.0; N_TABLES];
+    for k in 2..=6 {
+        let c = cell_integral(k, CELL_Z[k + 1], &prof, false);
+        s += c;
+        out[k - 2] = s;
+        if k == 6 {
+            out[5] = c;
+        }
+    }
+    out
+}
+
+fn build_interval(i: usize, flavor: MetFlavor) -> Box<IntervalTables> {
+    let a = T_LO + T_WIDTH * i as f64;
+    let nodes = cheb::nodes::<NT>(a, a + T_WIDTH);
+    let vals: Vec<[f64; N_TABLES]> = nodes.iter().map(|&t| full_cells(t, flavor)).collect();
+    let mut tables = [[0.0; NT]; N_TABLES];
+    for (j, tab) in tables.iter_mut().enumerate() {
+        let f: [f64; NT] = std::array::from_fn(|k| vals[k][j]);
+        *tab = cheb::coefficients(&f);
+    }
+    Box::new(tables)
+}
+
+/// The lazily built T_inf tables of [`met_atmosphere_fast`] (one set per flavour, an interval
+/// built on first use: ~12 node-by-node evaluations, ~15 us) and the day-term memo. Results
+/// do not depend on what the cache holds (every interval is fitted on fixed nodes).
+#[derive(Debug, Clone, Default)]
+pub struct MetFastCache {
+    day: MetCache,
+    tables: [Vec<Option<Box<IntervalTables>>>; 2],
+}
+
+impl MetFastCache {
+    /// An empty cache.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The interval tables holding `t_inf` and the interpolation variable in [-1, 1] (None
+    /// outside [T_LO, T_HI)).
+    #[inline]
+    fn interval(&mut self, t_inf: f64, flavor: MetFlavor) -> Option<(&IntervalTables, f64)> {
+        if !(T_LO..T_HI).contains(&t_inf) {
+            return None;
+        }
+        let i = (((t_inf - T_LO) / T_WIDTH) as usize).min(N_INTERVALS - 1);
+        let v = &mut self.tables[flavor as usize];
+        if v.is_empty() {
+            v.resize(N_INTERVALS, None);
+        }
+        let tab = v[i].get_or_insert_with(|| build_interval(i, flavor));
+        let a = T_LO + T_WIDTH * i as f64;
+        Some((tab, cheb::to_unit(t_inf, a, a + T_WIDTH)))
+    }
+
+    /// The tabulated full-cell integrals S_2..S_6, C_6 at `t_inf` (None outside the table).
+    #[cfg(test)]
+    fn full_cells_interp(&mut self, t_inf: f64, flavor: MetFlavor) -> Option<[f64; N_TABLES]> {
+        let (tab, x) = self.interval(t_inf, flavor)?;
+        Some(std::array::from_fn(|j| cheb::clenshaw(&tab[j], x)))
+    }
+}
+
+/// MET V2.0 for the fast integrator mode (TM secs. 3.1-3.5): [`met_atmosphere_cached`]
+/// with the full quadrature cells of the diffusion integral interpolated in T_inf.
+/// Agrees with it to <= 1e-12 relative in every output (measured in `met_fast_mode.rs`);
+/// the parity mode keeps [`super::met_atmosphere_with`].
+pub fn met_atmosphere_fast(
+    cache: &mut MetFastCache,
+    inp: &MetInputs,
+    opt: MetOptions,
+) -> Result<MetOutput, AtmosError> {
+    let f = front(&mut cache.day, inp, opt)?;
+    let flavor = opt.flavor;
+    let t_inf = f.t_inf;
+    let diffusion = |z: f64, prof: &Profile| -> (f64, f64) {
+        // The cell j holding z: the last with CELL_Z[j] < z (z > 105 km here).
+        let mut j = 1;
+        while j + 1 < N_CELLS && CELL_Z[j + 1] < z {
+            j += 1;
+        }
+        if j < 3 {
+            return diffusion_integrals(z, prof);
+        }
+        let Some((tab, x)) = cache.interval(t_inf, flavor) else {
+            return diffusion_integrals(z, prof);
+        };
+        let c1 = cell_integral(1, z, prof, false);
+        let part = cell_integral(j, z, prof, false);
+        let from_105 = c1 + cheb::clenshaw(&tab[j - 3], x) + part;
+        let from_500 = match j {
+            6 => part,
+            7 => cheb::clenshaw(&tab[5], x) + part,
+            _ => 0.0,
+        };
+        (from_105, from_500)
+    };
+    Ok(jacchia_with(
+        f.z, f.lat, f.t_inf, &f.sun, flavor, f.p_lower, diffusion,
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn t_inf_tables_match_node_sums() {
+        // Every table against the node-by-node sums at 40 points per interval (the nodes
+        // excluded), both flavours: the interpolation error, relative.
+        let mut cache = MetFastCache::new();
+        let mut worst = [0.0f64; N_TABLES];
+        let mut at = [0.0f64; N_TABLES];
+        for flavor in [MetFlavor::Jeod, MetFlavor::TmV2] {
+            for i in 0..N_INTERVALS {
+                for m in 0..40 {
+                    let t = T_LO + T_WIDTH * (i as f64 + (m as f64 + 0.37) / 40.0);
+                    let exact = full_cells(t, flavor);
+                    let fit = cache.full_cells_interp(t, flavor).unwrap();
+                    for j in 0..N_TABLES {
+                        let e = (fit[j] / exact[j] - 1.0).abs();
+                        if e > worst[j] {
+                            worst[j] = e;
+                            at[j] = t;
+                        }
+                    }
+                }
+            }
+        }
+        println!(
+            "T_inf tables ({NT} nodes per {T_WIDTH} K): max rel err S2..S6, C6 = {:?} at T_inf {at:?} K",
+            worst.map(|w| format!("{w:.2e}"))
+        );
+        assert!(worst.iter().all(|w| *w < 5e-15));
+    }
+}

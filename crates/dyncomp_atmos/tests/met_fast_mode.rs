@@ -1,0 +1,245 @@
+//! `met_atmosphere_fast` (the fast-mode MET, full quadrature cells interpolated in T_inf)
+//! against today's implementation `met_atmosphere_cached` (the reference, kept unchanged for
+//! the parity mode) on every output, at <= 1e-12 relative: JEOD's MET verification rows, the
+//! RUN_6B aero rows, and a dense grid of altitude (every quadrature-cell and correction
+//! boundary), latitude, longitude, local time, day of year, solar flux, geomagnetic index,
+//! both flavours and both index types. Each set also checks the fast density against the
+//! independent reference (JEOD) where there is one.
+
+use dyncomp_atmos::{
+    met_atmosphere_cached, met_atmosphere_fast, GeomagneticIndex, MetCache, MetFastCache,
+    MetFlavor, MetInputs, MetOptions, MetOutput,
+};
+use dyncomp_math::read_data;
+
+const TJT_VERIF: f64 = 11544.0 + (1.0 * 3600.0 + 31.0 * 60.0 + 48.0) / 86400.0;
+const BOUND: f64 = 1e-12;
+
+fn fields(o: &MetOutput) -> [(&'static str, f64); 21] {
+    [
+        ("density", o.density_kgpm3),
+        ("log10_density", o.log10_density),
+        ("temperature", o.temperature_k),
+        ("exospheric_temp", o.exospheric_temp_k),
+        ("mean_molecular_weight", o.mean_molecular_weight),
+        ("pressure", o.pressure_pa),
+        ("n_n2", o.n_n2_m3),
+        ("n_o2", o.n_o2_m3),
+        ("n_o", o.n_o_m3),
+        ("n_ar", o.n_ar_m3),
+        ("n_he", o.n_he_m3),
+        ("n_h", o.n_h_m3),
+        ("gravity", o.gravity_mps2),
+        ("gamma", o.ratio_specific_heats),
+        ("scale_height", o.pressure_scale_height_m),
+        ("cp", o.cp),
+        ("cv", o.cv),
+        ("declination", o.sun.declination_rad),
+        ("hour_angle", o.sun.hour_angle_rad),
+        ("obliquity", o.sun.obliquity_rad),
+        ("day_of_year", o.sun.day_of_year),
+    ]
+}
+
+#[derive(Default)]
+struct Tally {
+    n: usize,
+    identical: usize,
+    worst: f64,
+    worst_density: f64,
+    worst_field: &'static str,
+    worst_what: String,
+}
+
+impl Tally {
+    fn add(&mut self, fast: &MetOutput, reference: &MetOutput, what: impl Fn() -> String) {
+        let mut same = true;
+        for ((name, x), (_, y)) in fields(fast).iter().zip(fields(reference).iter()) {
+            same &= x.to_bits() == y.to_bits();
+            let d = if x == y {
+                0.0
+            } else {
+                (x - y).abs() / x.abs().max(y.abs())
+            };
+            if d > self.worst {
+                self.worst = d;
+                self.worst_field = name;
+                self.worst_what = what();
+            }
+        }
+        let rho = (fast.density_kgpm3 - reference.density_kgpm3).abs() / reference.density_kgpm3;
+        self.worst_density = self.worst_density.max(rho);
+        self.n += 1;
+        self.identical += same as usize;
+    }
+
+    fn report(&self, set: &str) {
+        println!(
+            "{set}: {} evaluations, {} bit-identical, max rel diff fast vs today {:.3e} \
+             ({} at {}); density alone {:.3e}",
+            self.n,
+            self.identical,
+            self.worst,
+            self.worst_field,
+            self.worst_what,
+            self.worst_density
+        );
+        assert!(self.n > 0, "{set}: nothing compared");
+        assert!(
+            self.worst <= BOUND,
+            "{set}: fast MET differs from today's by {:e} > {BOUND:e}",
+            self.worst
+        );
+    }
+}
+
+#[test]
+fn fast_met_matches_today_on_jeod_verification_rows() {
+    let mut t = Tally::default();
+    let mut fast = MetFastCache::new();
+    let mut worst_vs_jeod = 0.0f64;
+    for name in ["met_t01_gram", "met_t01_jac", "met_t02_gram", "met_t02_jac"] {
+        let text = read_data(&format!("met/{name}.csv"));
+        for l in text.lines().skip(1).filter(|l| !l.trim().is_empty()) {
+            let v: Vec<f64> = l.split(',').map(|s| s.trim().parse().unwrap()).collect();
+            let inp = MetInputs {
+                alt_geodetic_m: v[3],
+                lat_geodetic_rad: v[4],
+                lon_rad: v[5],
+                tjt_utc: TJT_VERIF,
+                f107: 230.0,
+                f107_avg: 230.0,
+                ap: 20.3,
+            };
+            let opt = MetOptions::default();
+            let r = met_atmosphere_cached(&mut MetCache::new(), &inp, opt).unwrap();
+            let f = met_atmosphere_fast(&mut fast, &inp, opt).unwrap();
+            t.add(&f, &r, || format!("{name} alt {} m", v[3]));
+            worst_vs_jeod = worst_vs_jeod.max((f.density_kgpm3 / v[1] - 1.0).abs());
+        }
+    }
+    t.report("JEOD MET tables");
+    println!("  fast density vs JEOD: max rel {worst_vs_jeod:.3e}");
+    assert!(worst_vs_jeod <= 1e-8);
+}
+
+#[test]
+fn fast_met_matches_today_on_run_6b_aero_rows() {
+    // RUN_6B: epoch 2007-11-20 00:00:00 UTC (TJT 14424.0), F10.7 = F10.7avg = 128.8,
+    // Ap = 15.7 (SCENARIOS sec. 6); position Earth-fixed via JEOD's logged T_pfix.
+    let aero = read_data("jeod/RUN_6B_log_aero.csv");
+    let rnp = read_data("jeod/RUN_6B_log_Earth_RNP_ascii.csv");
+    let parse = |l: &str| -> Vec<f64> { l.split(',').map(|s| s.trim().parse().unwrap()).collect() };
+    let rnp_head: Vec<&str> = rnp.lines().next().unwrap().split(',').collect();
+    let col = |n: &str| rnp_head.iter().position(|h| *h == n).unwrap();
+    let tpfix: Vec<Vec<f64>> = rnp.lines().skip(1).map(parse).collect();
+    let mut t = Tally::default();
+    let mut fast = MetFastCache::new();
+    let mut worst_vs_jeod = 0.0f64;
+    for l in aero.lines().skip(1).filter(|l| !l.trim().is_empty()) {
+        let a = parse(l);
+        let Some(q) = tpfix.iter().find(|q| q[0] == a[0]) else {
+            continue;
+        };
+        let m: [[f64; 3]; 3] =
+            std::array::from_fn(|i| std::array::from_fn(|j| q[col(&format!("Tpfix{i}{j}"))]));
+        let x = dyncomp_math::mat_vec(&m, [a[1], a[2], a[3]]);
+        let (lat, lon, h) = dyncomp_frames::geodetic_from_ecef(x, 6378137.0, 298.257223563);
+        let inp = MetInputs {
+            alt_geodetic_m: h,
+            lat_geodetic_rad: lat,
+            lon_rad: lon,
+            tjt_utc: 14424.0 + a[0] / 86400.0,
+            f107: 128.8,
+            f107_avg: 128.8,
+            ap: 15.7,
+        };
+        let opt = MetOptions::default();
+        let r = met_atmosphere_cached(&mut MetCache::new(), &inp, opt).unwrap();
+        let f = met_atmosphere_fast(&mut fast, &inp, opt).unwrap();
+        t.add(&f, &r, || format!("RUN_6B t {} s", a[0]));
+        worst_vs_jeod = worst_vs_jeod.max((f.density_kgpm3 / a[13] - 1.0).abs());
+    }
+    assert!(
+        t.n > 50,
+        "RUN_6B aero and RNP logs share too few rows ({})",
+        t.n
+    );
+    t.report("RUN_6B aero rows");
+    println!("  fast density vs JEOD's logged rho: max rel {worst_vs_jeod:.3e}");
+    assert!(worst_vs_jeod <= 1e-8);
+}
+
+#[test]
+fn fast_met_matches_today_on_dense_grid() {
+    let mut alts_km: Vec<f64> = (0..=241).map(|i| 90.0 + 10.0 * i as f64 + 0.37).collect();
+    for b in [
+        90.0, 100.0, 105.0, 120.0, 125.0, 160.0, 170.0, 200.0, 300.0, 400.0, 440.0, 470.0, 500.0,
+        1500.0, 2500.0,
+    ] {
+        alts_km.extend([b - 1e-9, b, b + 1e-9]);
+    }
+    alts_km.retain(|z| (90.0..=2500.0).contains(z));
+    let lats: Vec<f64> = (-6..=6)
+        .map(|i| i as f64 * std::f64::consts::FRAC_PI_2 / 6.0)
+        .collect();
+    // Days across the year (and a year end), each at several local times via the time of day.
+    let days = [
+        11544.0, 11590.0, 11650.0, 11730.0, 11820.0, 11909.0, 11910.0,
+    ];
+    let hours = [0.0, 0.07, 0.25, 0.5, 0.61, 0.75, 0.999999];
+    let lons = [-3.1, -1.0, 0.0, 1.3, 2.9, 6.0];
+    // Solar and geomagnetic inputs spanning the model range, so that T_inf visits the whole
+    // table (and beyond, where the fast path falls back to the node sums).
+    let solar = [
+        (0.0, 0.0, 0.0),
+        (70.0, 70.0, 4.0),
+        (150.0, 140.0, 15.0),
+        (230.0, 230.0, 20.3),
+        (300.0, 250.0, 150.0),
+        (400.0, 250.0, 400.0),
+    ];
+    let mut t = Tally::default();
+    let mut fast = MetFastCache::new();
+    let mut reference = MetCache::new();
+    let (mut t_inf_min, mut t_inf_max) = (f64::INFINITY, 0.0f64);
+    for flavor in [MetFlavor::Jeod, MetFlavor::TmV2] {
+        for index in [GeomagneticIndex::Ap, GeomagneticIndex::Kp] {
+            let opt = MetOptions {
+                flavor,
+                index,
+                extrapolate_above_top: false,
+            };
+            for (id, &day) in days.iter().enumerate() {
+                for (ih, &hour) in hours.iter().enumerate() {
+                    for (is, &(f107, f107_avg, ap)) in solar.iter().enumerate() {
+                        let ap = if index == GeomagneticIndex::Kp {
+                            ap / 45.0
+                        } else {
+                            ap
+                        };
+                        for (iz, &z) in alts_km.iter().enumerate() {
+                            let k = id + ih + is + iz;
+                            let inp = MetInputs {
+                                alt_geodetic_m: z * 1000.0,
+                                lat_geodetic_rad: lats[k % lats.len()],
+                                lon_rad: lons[(k / 3) % lons.len()],
+                                tjt_utc: day + hour,
+                                f107,
+                                f107_avg,
+                                ap,
+                            };
+                            let r = met_atmosphere_cached(&mut reference, &inp, opt).unwrap();
+                            let f = met_atmosphere_fast(&mut fast, &inp, opt).unwrap();
+                            t_inf_min = t_inf_min.min(r.exospheric_temp_k);
+                            t_inf_max = t_inf_max.max(r.exospheric_temp_k);
+                            t.add(&f, &r, || format!("{flavor:?} {index:?} {inp:?}"));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    println!("dense grid: T_inf {t_inf_min:.1}-{t_inf_max:.1} K");
+    t.report("dense grid");
+}
