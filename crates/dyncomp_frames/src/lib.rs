@@ -14,6 +14,7 @@ pub mod attitude;
 pub mod geodetic;
 pub mod nutation_fit;
 pub mod nutation_table;
+pub mod orientation_interp;
 pub mod rnp;
 
 pub use attitude::{
@@ -23,6 +24,7 @@ pub use attitude::{
 pub use geodetic::{check_ellipsoid, ecef_from_geodetic, geodetic_from_ecef};
 pub use nutation_fit::NutationFit;
 pub use nutation_table::{NutationTerm, NUTATION_IAU1980};
+pub use orientation_interp::{OrientationAt, OrientationInterp, ORIENTATION_NODES};
 pub use rnp::{
     earth_orientation, earth_orientation_with_nutation, eqeq_classical, fundamental_args_iau80,
     gast_jeod, gmst_iau82, gmst_jeod, gmst_seconds_jeod, jeod_ut1_tjt, mean_obliquity_iau80,
