@@ -17,7 +17,9 @@ use std::sync::Arc;
 
 use dyncomp_math::Vec3;
 
+pub mod interp;
 pub mod npy;
+pub use interp::{SunMoonInterp, SUN_MOON_NODES};
 
 /// Seconds per day (the DE405 time unit is the day of 86400 s).
 pub const SECONDS_PER_DAY: f64 = 86400.0;
