@@ -67,7 +67,7 @@ fn main() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(15);
     let opt = MetOptions::default();
-    println!("MET V2.0 ns per call, best of {rounds} rounds (interleaved)");
+    println!("MET V2.0 ns per call, best of {rounds} rounds (interleaved: today, fast, today)");
     println!(
         "{:<34} {:>12} {:>12} {:>8}",
         "stream", "today", "fast", "ratio"
@@ -87,6 +87,11 @@ fn main() {
             }));
             best_fast = best_fast.min(time_ns(&inputs, |i| {
                 met_atmosphere_fast(&mut fast, black_box(i), opt)
+                    .unwrap()
+                    .density_kgpm3
+            }));
+            best_ref = best_ref.min(time_ns(&inputs, |i| {
+                met_atmosphere_cached(&mut cache, black_box(i), opt)
                     .unwrap()
                     .density_kgpm3
             }));
