@@ -375,6 +375,17 @@ class JeodLogFolder(LogSource):
         return merged
 
 
+def jeod_logs(jeod_dir: str | Path | None, scenario_id: str) -> dict[str, FederateLog]:
+    """JEOD's logs of one scenario from a folder (None: the rows that ship with dyncomp), by
+    federate name ("jeod", and the merged "jeod state+RNP(+aero)" where the files exist)."""
+    from dyncomp.catalogue import load_scenario
+
+    src = JeodLogFolder(jeod_dir)
+    scenario = load_scenario(scenario_id)
+    jobs, _notes = src.jobs(scenario)
+    return {job.federate: src.produce(job, scenario) for job in jobs}
+
+
 class LogFolder(LogSource):
     """A folder of logs in the interchange format (``<scenario>.<federate>.parquet`` or
     ``.csv`` with its sidecar), e.g. another team's runs imported beforehand, or the ``logs/``
