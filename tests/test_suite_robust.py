@@ -80,10 +80,12 @@ def test_d6_an_overflowing_difference_is_a_fail(tmp_path: Path, data: Path, caps
     assert "<td>inf m</td>" in out["html"].read_text()
 
 
-def test_d5_a_huge_jeod_value_does_not_kill_the_suite(tmp_path: Path, data: Path, capsys):
+def test_d5_a_huge_jeod_value_is_refused_and_the_suite_reports_the_rest(
+    tmp_path: Path, data: Path, capsys
+):
     """A copy of JEOD's rows whose RUN_8A state file has r_x = 5.7e306 m on one row: the suite
-    runs to the end and writes all three reports; the JEOD pairs show the position difference
-    as inf (an info item of TC8: the attitude criterion still passes), exit 0."""
+    runs to the end and writes all three reports; the JEOD import is refused as bad input
+    (file, line, column named; a marked failed part), the reference pairs are reported, exit 2."""
     jeod = tmp_path / "jeod"
     shutil.copytree(data / "jeod", jeod)
     _edit_cell(jeod / "RUN_8A_log_state_ASCII.csv", 10, "r_x", "5.7e306")
@@ -92,19 +94,14 @@ def test_d5_a_huge_jeod_value_does_not_kill_the_suite(tmp_path: Path, data: Path
     cap = capsys.readouterr()
     print(cap.out[-2500:])
     assert "Traceback" not in cap.err
-    summary, junit, page = _reports(out)
-    jeod_cmp = [c for c in summary["scenarios"]["RUN_8A"] if c["peer"]]
-    assert len(jeod_cmp) == 4
-    for c in jeod_cmp:
-        pos = next(x for x in c["criteria"] if x["id"] == "pos_j2000")
-        att = next(x for x in c["criteria"] if x["id"] == "attitude_j2000_rpy")
-        print(
-            f"{c['a']} vs {c['b']}: pos_j2000 {pos['value']} ({pos['status']}), attitude {att['status']}"
-        )
-        assert pos["value"] == "inf" and pos["status"] == "INFO" and "overflows" in pos["reason"]
-        assert att["status"] == "PASS" and c["status"] == "PASS"
-    assert code == 0 and summary["exit_code"] == 0 and summary["failures"] == []
-    assert "inf m" in page and junit.findall("testsuite")
+    summary, junit, _page = _reports(out)
+    assert code == 2 and summary["exit_code"] == 2
+    msgs = " ".join(json.dumps(f) for f in summary["failures"])
+    assert "RUN_8A_log_state_ASCII.csv" in msgs and "line 12" in msgs and "'r_x'" in msgs
+    assert "not a plausible value" in msgs
+    ours = [c for c in summary["scenarios"]["RUN_8A"] if not c["peer"]]
+    assert ours and all(c["status"] == "PASS" for c in ours)
+    assert junit.findall("testsuite")
 
 
 def test_a_refused_jeod_file_is_a_marked_part_and_the_rest_is_reported(

@@ -223,7 +223,18 @@ def _read_trick_csv(
                 raise DyncompInputError(
                     f"{path}: {where}, column {header[j]!r}: {c[:40]!r} is not a number"
                 ) from None
+            if abs(data[i, j]) > IMPLAUSIBLE_ABS:
+                raise DyncompInputError(
+                    f"{path}: {where}, column {header[j]!r}: {c[:40]!r} is not a plausible "
+                    f"value of an Earth-orbit run (|x| > {IMPLAUSIBLE_ABS:g}: the Sun is at "
+                    "1.5e11 m; a damaged or mis-scaled file?)"
+                )
     return header, units, data, lines, head_line
+
+
+#: no logged quantity of a SIM_dyncomp run comes near this magnitude in any unit JEOD logs
+#: (the Sun's distance is 1.5e11 m); a larger number is damage, not data
+IMPLAUSIBLE_ABS = 1e15
 
 
 def _convert_units(
