@@ -1,15 +1,19 @@
-"""Scenario files: loading, validation, resolution into settings and engine configuration.
+"""Scenario files: loading, validation, resolution into the typed scenario.
 
 The TOML format is documented in ``docs/scenario_format.md``. Shared fragments live in
 ``dyncomp/scenarios/fragments/*.toml`` (named tables), one file per scenario in
 ``dyncomp/scenarios/runs/<ID>.toml``. Resolution substitutes the fragments, derives what is
 derived (circular orbits), checks the physics (positive mass, symmetric positive-definite
-inertia, rotation matrices, time windows, ...) and produces
+inertia, rotation matrices, time windows, ...) -- every user-facing check of the files is here,
+each error naming the file, the key and what is allowed -- and produces
 
-* ``Scenario.settings``: the human-facing resolved settings (units in key names, degrees where
-  the files use degrees), and
-* ``Scenario.to_engine_config(mode)``: the dict of ``crates/dyncomp_sim/src/config.rs``
-  (SI, radians), which the Rust engine deserialises.
+* ``Scenario.resolved``: the typed :class:`~dyncomp.catalogue.resolved.ResolvedScenario`
+  (frozen dataclasses, SI, no machine paths);
+* ``Scenario.settings``: its human-facing view (units in key names, degrees where the files use
+  degrees), whose canonical JSON ``Scenario.sha256()`` hashes, and
+* ``Scenario.to_engine_config(mode)``: the contract of ``crates/dyncomp_sim/src/config.rs``
+  (SI, radians), :func:`~dyncomp.catalogue.contract.to_contract` of the resolved scenario with
+  the data files located at run time (:class:`~dyncomp.catalogue.contract.DataLocator`).
 """
 
 from __future__ import annotations
@@ -29,8 +33,32 @@ import numpy as np
 from dyncomp import DyncompInputError
 from dyncomp.catalogue import datapath
 from dyncomp.catalogue._schema import EULER_SEQUENCES, FRAMES, Field, check_table, fail
-from dyncomp.data import ephemeris_label
-from dyncomp.data import label as data_label
+from dyncomp.catalogue.contract import (  # MODES, INTEGRATORS: re-exported, callers import them here
+    INTEGRATORS,  # noqa: F401
+    MODES,  # noqa: F401
+    DataLocator,
+    integrator,
+    to_contract,
+)
+from dyncomp.catalogue.resolved import (
+    Atmosphere,
+    Attitude,
+    Criterion,
+    Difference,
+    Drag,
+    Earth,
+    Fragments,
+    GravityField,
+    InitialState,
+    Logging,
+    MassProperties,
+    Models,
+    ResolvedScenario,
+    ThirdBodies,
+    TimeReferences,
+    Wrench,
+    settings_dict,
+)
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
 FRAGMENT_DIR = SCENARIO_DIR / "fragments"
@@ -59,22 +87,6 @@ MODEL_VOCABULARY = (
 #: the models of MODEL_VOCABULARY that add translational accelerations to the point-mass
 #: Earth (a scenario needing none of them has Keplerian translational motion)
 TRANSLATIONAL_FORCE_MODELS = ("spherical_harmonics", "third_body", "drag", "wrenches")
-
-MODES = ("reference", "reference-parity")
-
-# Integrator settings per mode. "reference": DOP853. The engine reads atol in metres and scales
-# it per state component (crates/dyncomp_sim/src/run.rs: velocity x1e-3 /s, quaternion x1e-7 /m,
-# rate x1e-10 /(m s)). Measured on RUN_2 against closed-form Kepler over 28,800 s (max position
-# error): rtol 1e-13 / atol 1e-6 -> 2.9e-5 m; 1e-13 / 1e-9 -> 7.8e-6 m; 1e-14 / 1e-9 -> 4.4e-7 m
-# (435 steps, ~0.01 s). The reference must sit far below the tightest position criterion
-# (1e-3 m, test cases 2, 4, 5), so rtol 1e-14 (still ~45 ulp, no step-size collapse in any
-# scenario) and atol 1e-9 m are used. step_s is only the initial step guess.
-# "reference-parity": JEOD's fixed-step classical RK4 at 32 Hz (SCENARIOS.md sec. 1); its
-# tolerances are not used (kept valid for the contract).
-INTEGRATORS = {
-    "reference": {"method": "dop853", "step_s": 60.0, "rtol": 1e-14, "atol": 1e-9},
-    "reference-parity": {"method": "rk4_parity", "step_s": 0.03125, "rtol": 1e-14, "atol": 1e-9},
-}
 
 # ---------------------------------------------------------------------------------------------
 # Schemas
@@ -374,24 +386,28 @@ class ScenarioInfo:
 
 
 class Scenario:
-    """A validated, resolved scenario of the catalogue."""
+    """A validated, resolved scenario of the catalogue: the typed :attr:`resolved` and the
+    views older callers use (:attr:`settings`, :meth:`to_engine_config`, :meth:`run_settings`),
+    all derived from it."""
 
-    def __init__(self, path: Path, settings: dict[str, Any]) -> None:
+    def __init__(self, path: Path, resolved: ResolvedScenario) -> None:
         self.path = path
-        self._settings = settings
+        #: the typed scenario (SI, no machine paths); adapters translate from it
+        self.resolved = resolved
+        self._settings = settings_dict(resolved)
 
     # -- identity
     @property
     def id(self) -> str:
-        return self._settings["id"]
+        return self.resolved.id
 
     @property
     def test_case(self) -> str:
-        return self._settings["test_case"]
+        return self.resolved.test_case
 
     @property
     def title(self) -> str:
-        return self._settings["title"]
+        return self.resolved.title
 
     @property
     def settings(self) -> dict[str, Any]:
@@ -408,52 +424,26 @@ class Scenario:
     # -- models
     def required_models(self) -> list[str]:
         """Models this scenario needs (affecting the dynamics or logged), vocabulary order."""
-        return list(self._settings["models"]["required"])
+        return list(self.resolved.models.required)
 
     def logged_only_models(self) -> list[str]:
         """The required models that are computed and logged but do not affect the dynamics."""
-        return list(self._settings["models"]["logged_only"])
+        return list(self.resolved.models.logged_only)
 
     # -- data files
     def gravity_field_file(self, gravity_field: str | None = None) -> datapath.GfcHeader | None:
         """Locate and check the .gfc file the scenario (or the override) needs; None for a
         point-mass Earth with a catalogue field (no file needed)."""
-        g = self._settings["gravity"]
-        name = gravity_field or g["field"]
-        known = _known_fields()
-        if g["degree"] == 0 and name in known:
-            return None
-        header = datapath.read_gfc_header(datapath.find_gravity_file(name))
-        if header.max_degree < g["degree"]:
-            raise DyncompInputError(
-                f"{header.path}: gravity field {name} has max_degree {header.max_degree}, but "
-                f"scenario {self.id} needs degree {g['degree']}; use a file of degree >= "
-                f"{g['degree']} (put it in a folder listed in DYNCOMP_DATA)"
-            )
-        if header.norm != "fully_normalized":
-            raise DyncompInputError(
-                f"{header.path}: header 'norm' is {header.norm!r}; allowed: fully_normalized"
-            )
-        if name in known:
-            mu, r = known[name]["mu_m3ps2"], known[name]["r_ref_m"]
-            if not (
-                math.isclose(header.earth_gravity_constant, mu, rel_tol=1e-12)
-                and math.isclose(header.radius, r, rel_tol=1e-12)
-            ):
-                raise DyncompInputError(
-                    f"{header.path}: header earth_gravity_constant {header.earth_gravity_constant} "
-                    f"/ radius {header.radius} disagree with the catalogue's {name} "
-                    f"(mu {mu}, R {r}, gravity.toml); is this the right file for {name}?"
-                )
-        return header
+        return DataLocator().gravity_field_file(self.resolved, gravity_field)
 
     def deviations(self, gravity_field: str | None = None) -> list[str]:
         """Deviations from the catalogue definition that a run with these options makes."""
         dev: list[str] = []
-        if gravity_field is not None and gravity_field != self._settings["gravity"]["field"]:
+        own = self.resolved.gravity.name
+        if gravity_field is not None and gravity_field != own:
             dev.append(
                 f"gravity field {gravity_field} instead of the scenario's "
-                f"{self._settings['gravity']['field']} (mu and reference radius of "
+                f"{own} (mu and reference radius of "
                 f"{gravity_field}; initial state unchanged)"
             )
         return dev
@@ -464,146 +454,37 @@ class Scenario:
         s = self.settings
         s["run"] = {
             "mode": mode,
-            "integrator": dict(_integrator(mode)),
+            "integrator": integrator(mode),
             "deviations": self.deviations(gravity_field),
             "settings_sha256": self.sha256(),
         }
         if gravity_field is not None:
-            cfg_g = self.to_engine_config(mode, gravity_field)["gravity"]
+            lf = DataLocator().locate(self.resolved, gravity_field).gravity
             s["gravity"]["field"] = gravity_field
-            s["gravity"]["mu_earth_m3ps2"] = cfg_g["mu_earth_m3ps2"]
-            s["gravity"]["r_ref_m"] = cfg_g["r_ref_m"]
+            s["gravity"]["mu_earth_m3ps2"] = lf.mu_m3ps2
+            s["gravity"]["r_ref_m"] = lf.r_ref_m
         return s
 
-    def to_engine_config(self, mode: str, gravity_field: str | None = None) -> dict[str, Any]:
-        """The resolved scenario of ``crates/dyncomp_sim/src/config.rs`` (SI, radians).
+    def to_engine_config(
+        self,
+        mode: str,
+        gravity_field: str | None = None,
+        policies: str | dict[str, Any] | None = None,
+    ) -> dict[str, Any]:
+        """The contract of ``crates/dyncomp_sim/src/config.rs`` (SI, radians):
+        :func:`~dyncomp.catalogue.contract.to_contract` of :attr:`resolved` with the data files
+        located on this machine (:class:`~dyncomp.catalogue.contract.DataLocator`).
 
         ``mode``: "reference" (DOP853) or "reference-parity" (JEOD RK4, 0.03125 s).
         ``gravity_field``: use this field (name on the data search path) instead of the
-        scenario's; see :meth:`deviations` / :meth:`run_settings` for the record of it."""
-        integ = _integrator(mode)
-        s = self._settings
-        g = s["gravity"]
-        name = gravity_field or g["field"]
-        known = _known_fields()
-        header = self.gravity_field_file(gravity_field)
-        if name in known:
-            mu, r_ref = known[name]["mu_m3ps2"], known[name]["r_ref_m"]
-        else:
-            assert header is not None
-            mu, r_ref = header.earth_gravity_constant, header.radius
-        field = None
-        if g["degree"] > 0:
-            assert header is not None
-            field = {
-                "name": name,
-                "path": str(header.path.resolve()),
-                "provenance": data_label(header.path),
-                "degree": g["degree"],
-                "order": g["order"],
-            }
-        needs_ephem = g["sun"] or g["moon"]
-        eph = None
-        if needs_ephem:
-            eph = datapath.ephemeris_dir()
-            if eph is None:
-                raise DyncompInputError(
-                    f"scenario {self.id} needs the DE405 ephemeris (Sun/Moon gravity) but the "
-                    "Python package 'de405' is not installed: pip install de405"
-                )
-        t = s["time"]
-        epoch = t["epoch_utc"]  # "YYYY-MM-DDThh:mm:ss[.f]Z"
-        ymd, hms = epoch[:-1].split("T")
-        y, mo, d = (int(x) for x in ymd.split("-"))
-        hh, mi, sec = hms.split(":")
-        e = s["earth"]
-        pm = e["polar_motion_xp_yp_arcsec"]
-        arcsec = math.pi / (180.0 * 3600.0)
-        dr = s["drag"]
-        m = s["mass"]
-        st = s["initial_state"]
-        rad = math.pi / 180.0
-        return {
-            "id": s["id"],
-            "time": {
-                "epoch_utc_ymdhm": [y, mo, d, int(hh), int(mi)],
-                "epoch_utc_sec": float(sec),
-                "tai_minus_utc_s": t["tai_minus_utc_s"],
-                "ut1_minus_tai_s": t["ut1_minus_tai_s"],
-                "tt_minus_tai_s": t["tt_minus_tai_s"],
-            },
-            "duration_s": s["logging"]["duration_s"],
-            "log_interval_s": s["logging"]["log_interval_s"],
-            "earth": {
-                "r_eq_m": e["r_eq_m"],
-                "flattening_inv": e["flattening_inv"],
-                "omega_radps": e["omega_radps"],
-                "polar_motion_rad": None if pm is None else [pm[0] * arcsec, pm[1] * arcsec],
-                "rnp_update_interval_s": e["rnp_update_interval_s"],
-            },
-            "gravity": {
-                "mu_earth_m3ps2": mu,
-                "r_ref_m": r_ref,
-                "field": field,
-                "gradient": g["gradient"],
-                "sun": {"enabled": g["sun"], "mu_m3ps2": g["mu_sun_m3ps2"]},
-                "moon": {"enabled": g["moon"], "mu_m3ps2": g["mu_moon_m3ps2"]},
-            },
-            "ephemeris_dir": eph,
-            "ephemeris_provenance": ephemeris_label() if eph is not None else "",
-            "atmosphere": {
-                "model": s["atmosphere"]["model"],
-                "f107": s["atmosphere"]["f107_sfu"],
-                "f107_avg": s["atmosphere"]["f107_avg_sfu"],
-                "ap": s["atmosphere"]["ap"],
-            },
-            "drag": {
-                "enabled": dr["enabled"],
-                "cd": dr["cd"],
-                "area_m2": dr["area_m2"],
-                "constant_density_kgpm3": dr["constant_density_kgpm3"],
-                "wind_omega_radps": dr["wind_omega_radps"],
-            },
-            "mass": {
-                "name": m["config"],
-                "mass_kg": m["mass_kg"],
-                "cm_struct_m": list(m["cm_struct_m"]),
-                "inertia_body_kgm2": [list(r) for r in m["inertia_body_kgm2"]],
-                "t_struct_to_body": [list(r) for r in m["t_struct_to_body"]],
-            },
-            "initial_state": {
-                "r_j2000_m": list(st["r_j2000_m"]),
-                "v_j2000_mps": list(st["v_j2000_mps"]),
-                "attitude_reference": st["attitude_reference"],
-                "attitude_sequence": st["attitude_sequence"],
-                "attitude_angles_rad": [a * rad for a in st["attitude_angles_deg"]],
-                "rate_reference": st["rate_reference"],
-                "rate_body_radps": [w * rad for w in st["rate_body_degps"]],
-            },
-            "rotation": s["rotation"],
-            "gravity_gradient_torque": s["gravity_gradient_torque"],
-            "wrenches": [
-                {
-                    "name": w["name"],
-                    "force_struct_n": list(w["force_struct_n"]),
-                    "torque_struct_nm": list(w["torque_struct_nm"]),
-                    "t_on_s": w["t_on_s"],
-                    "t_off_s": w["t_off_s"],
-                }
-                for w in s["wrenches"]
-            ],
-            "integrator": dict(integ),
-            "euler_sequences": dict(s["logging"]["euler_sequences"]),
-        }
+        scenario's; see :meth:`deviations` / :meth:`run_settings` for the record of it.
+        ``policies``: evaluation policies (a preset name or explicit); None: the mode's."""
+        integrator(mode)  # an unknown mode is reported before any data file is looked for
+        data = DataLocator().locate(self.resolved, gravity_field)
+        return to_contract(self.resolved, mode, data, policies)
 
     def __repr__(self) -> str:
         return f"Scenario({self.id!r}, {self.test_case}, {self.title!r})"
-
-
-def _integrator(mode: str) -> dict[str, Any]:
-    if mode not in INTEGRATORS:
-        raise DyncompInputError(f"unknown mode {mode!r}; allowed: {', '.join(MODES)}")
-    return INTEGRATORS[mode]
 
 
 def canonical_json(obj: Any) -> str:
@@ -620,6 +501,11 @@ def _known_fields(fragment_dir: Path = FRAGMENT_DIR) -> dict[str, dict[str, Any]
         k: _check(path, f"fields.{k}", v, FRAGMENT_SCHEMAS["gravity_field"])
         for k, v in doc.get("fields", {}).items()
     }
+
+
+def known_gravity_fields(fragment_dir: Path = FRAGMENT_DIR) -> dict[str, tuple[float, float]]:
+    """The catalogue's gravity fields (``gravity.toml``): name -> (mu [m^3/s^2], r_ref [m])."""
+    return {k: (v["mu_m3ps2"], v["r_ref_m"]) for k, v in _known_fields(fragment_dir).items()}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -787,121 +673,151 @@ def resolve_file(path: Path, fragment_dir: Path = FRAGMENT_DIR) -> Scenario:
     ephemeris = third["ephemeris"] if (models["sun"] or models["moon"]) else None
     pm = earth.get("polar_motion_xp_yp_arcsec")
 
-    settings: dict[str, Any] = {
-        "id": top["id"],
-        "test_case": top["test_case"],
-        "test_case_title": tc["title"],
-        "paper_section": tc["paper_section"],
-        "title": top["title"],
-        "source": top["source"],
-        "differences": [{"key": d, "text": diffs_all[d]} for d in top["differences"]],
-        "notes": list(top["notes"]),
-        "fragments": {k: use[k] for k in USE_KEYS} | {"wrenches": list(use["wrenches"])},
-        "time": {
-            "epoch_utc": epoch_iso,
-            "tai_minus_utc_s": time["tai_minus_utc_s"],
-            "ut1_minus_tai_s": time["ut1_minus_tai_s"],
-            # rounded to 1e-9 s: the offsets are given to the ms; avoid binary noise in the text
-            "ut1_minus_utc_s": round(time["tai_minus_utc_s"] + time["ut1_minus_tai_s"], 9),
-            "tt_minus_tai_s": time["tt_minus_tai_s"],
-        },
-        "earth": {
-            "r_eq_m": earth["r_eq_m"],
-            "flattening_inv": earth["flattening_inv"],
-            "omega_radps": earth["omega_radps"],
-            "polar_motion_xp_yp_arcsec": pm,
-            "rnp_model": earth["rnp_model"],
-            "rnp_update_interval_s": earth["rnp_update_interval_s"],
-        },
-        "gravity": {
-            "field": use["gravity_field"],
-            "mu_earth_m3ps2": mu,
-            "r_ref_m": field["r_ref_m"],
-            "tide_system": field["tide_system"],
-            "degree": degree,
-            "order": degree,
-            "spherical": degree == 0,
-            "gradient": models["gravity_gradient"],
-            "sun": models["sun"],
-            "moon": models["moon"],
-            "mu_sun_m3ps2": third["mu_sun_m3ps2"],
-            "mu_moon_m3ps2": third["mu_moon_m3ps2"],
-            "ephemeris": ephemeris,
-        },
-        "atmosphere": {
-            "model": models["atmosphere"],
-            "solar_activity": use["solar"],
-            "f107_sfu": solar["f107_sfu"],
-            "f107_avg_sfu": solar["f107_avg_sfu"],
-            "ap": solar["ap"],
-        },
-        "drag": {
-            "enabled": drag["enabled"],
-            "cd": drag["cd"],
-            "area_m2": drag["area_m2"],
-            "density": drag["density"],
-            "constant_density_kgpm3": drag.get("constant_density_kgpm3"),
-            "wind": "atmosphere co-rotating rigidly about the J2000 Z axis",
-            "wind_scale": drag["wind_scale"],
-            "wind_omega_radps": drag["wind_scale"] * earth["omega_radps"],
-        },
-        "mass": {
-            "config": use["mass"],
-            "mass_kg": mass["mass_kg"],
-            "cm_struct_m": mass["cm_struct_m"],
-            "inertia_body_kgm2": mass["inertia_body_kgm2"],
-            "t_struct_to_body": mass["t_struct_to_body"],
-        },
-        "initial_state": {
-            "orbit": use["orbit"],
-            "orbit_derivation": derivation,
-            "r_j2000_m": [float(x) for x in r],
-            "v_j2000_mps": [float(x) for x in v],
-            "attitude": use["attitude"],
-            "attitude_reference": att["reference"],
-            "attitude_sequence": att["sequence"],
-            "attitude_angles_deg": att["angles_deg"],
-            "rate_reference": att["rate_reference"],
-            "rate_body_degps": att["rate_body_degps"],
-        },
-        "rotation": models["rotation"],
-        "gravity_gradient_torque": models["gravity_gradient_torque"],
-        "wrenches": wrenches,
-        "logging": {
-            "duration_s": dur,
-            "log_interval_s": dt,
-            "n_records": round(n_rec) + 1,
-            "euler_sequences": {"lvlh": log["euler_lvlh"], "j2000": log["euler_j2000"]},
-        },
-        "criteria": tc["criteria"],
-    }
-    req, logged_only = _models(settings)
-    settings["models"] = {"required": req, "logged_only": logged_only}
-    return Scenario(path, settings)
+    def v3(x: list[float]) -> tuple[float, float, float]:
+        return (float(x[0]), float(x[1]), float(x[2]))
+
+    def m3(x: list[list[float]]) -> tuple[tuple[float, float, float], ...]:
+        return tuple(v3(row) for row in x)
+
+    gravity = GravityField(
+        name=use["gravity_field"],
+        mu_m3ps2=mu,
+        r_ref_m=field["r_ref_m"],
+        tide_system=field["tide_system"],
+        degree=degree,
+        order=degree,
+        gradient=models["gravity_gradient"],
+    )
+    third_bodies = ThirdBodies(
+        sun=models["sun"],
+        moon=models["moon"],
+        mu_sun_m3ps2=third["mu_sun_m3ps2"],
+        mu_moon_m3ps2=third["mu_moon_m3ps2"],
+        ephemeris=ephemeris,
+    )
+    atmosphere = Atmosphere(
+        model=models["atmosphere"],
+        solar_activity=use["solar"],
+        f107_sfu=solar["f107_sfu"],
+        f107_avg_sfu=solar["f107_avg_sfu"],
+        ap=solar["ap"],
+    )
+    drag_r = Drag(
+        enabled=drag["enabled"],
+        cd=drag["cd"],
+        area_m2=drag["area_m2"],
+        density=drag["density"],
+        constant_density_kgpm3=drag.get("constant_density_kgpm3"),
+        wind_scale=drag["wind_scale"],
+        wind_omega_radps=drag["wind_scale"] * earth["omega_radps"],
+    )
+    wrenches_r = tuple(
+        Wrench(
+            name=w["name"],
+            description=w["description"],
+            force_struct_n=v3(w["force_struct_n"]),
+            torque_struct_nm=v3(w["torque_struct_nm"]),
+            t_on_s=w["t_on_s"],
+            t_off_s=w["t_off_s"],
+        )
+        for w in wrenches
+    )
+    required, logged_only = _models(
+        gravity, third_bodies, atmosphere, drag_r, models["rotation"], wrenches_r, models
+    )
+    resolved = ResolvedScenario(
+        id=top["id"],
+        test_case=top["test_case"],
+        test_case_title=tc["title"],
+        paper_section=tc["paper_section"],
+        title=top["title"],
+        source=top["source"],
+        differences=tuple(Difference(d, diffs_all[d]) for d in top["differences"]),
+        notes=tuple(top["notes"]),
+        fragments=Fragments(**{k: use[k] for k in USE_KEYS}, wrenches=tuple(use["wrenches"])),
+        time=TimeReferences(
+            epoch_utc=epoch_iso,
+            tai_minus_utc_s=time["tai_minus_utc_s"],
+            ut1_minus_tai_s=time["ut1_minus_tai_s"],
+            tt_minus_tai_s=time["tt_minus_tai_s"],
+        ),
+        earth=Earth(
+            r_eq_m=earth["r_eq_m"],
+            flattening_inv=earth["flattening_inv"],
+            omega_radps=earth["omega_radps"],
+            polar_motion_xp_yp_arcsec=None if pm is None else (pm[0], pm[1]),
+            rnp_model=earth["rnp_model"],
+            rnp_update_interval_s=earth["rnp_update_interval_s"],
+        ),
+        gravity=gravity,
+        third_bodies=third_bodies,
+        atmosphere=atmosphere,
+        drag=drag_r,
+        mass=MassProperties(
+            name=use["mass"],
+            mass_kg=mass["mass_kg"],
+            cm_struct_m=v3(mass["cm_struct_m"]),
+            inertia_body_kgm2=m3(mass["inertia_body_kgm2"]),  # type: ignore[arg-type]
+            t_struct_to_body=m3(mass["t_struct_to_body"]),  # type: ignore[arg-type]
+        ),
+        initial_state=InitialState(
+            orbit=use["orbit"],
+            orbit_derivation=derivation,
+            r_j2000_m=v3(r),
+            v_j2000_mps=v3(v),
+            attitude=Attitude(
+                name=use["attitude"],
+                reference=att["reference"],
+                sequence=att["sequence"],
+                angles_deg=v3(att["angles_deg"]),
+                rate_reference=att["rate_reference"],
+                rate_body_degps=v3(att["rate_body_degps"]),
+            ),
+        ),
+        rotation=models["rotation"],
+        gravity_gradient_torque=models["gravity_gradient_torque"],
+        wrenches=wrenches_r,
+        logging=Logging(
+            duration_s=dur,
+            log_interval_s=dt,
+            n_records=round(n_rec) + 1,
+            euler_lvlh=log["euler_lvlh"],
+            euler_j2000=log["euler_j2000"],
+        ),
+        models=Models(tuple(required), tuple(logged_only)),
+        criteria=tuple(Criterion(**c) for c in tc["criteria"]),
+    )
+    return Scenario(path, resolved)
 
 
-def _models(s: dict[str, Any]) -> tuple[list[str], list[str]]:
+def _models(
+    g: GravityField,
+    tb: ThirdBodies,
+    atm: Atmosphere,
+    dr: Drag,
+    rotation: bool,
+    wrenches: tuple[Wrench, ...],
+    models: dict[str, Any],
+) -> tuple[list[str], list[str]]:
     """Required models (affect the dynamics or are logged) and the logged-only subset."""
-    g, dr = s["gravity"], s["drag"]
-    drag_on = dr["enabled"]
-    met_feeds_drag = drag_on and dr["density"] == "atmosphere"
+    met_feeds_drag = dr.enabled and dr.density == "atmosphere"
     dyn: dict[str, bool] = {
         "point_mass_gravity": True,
         # Earth orientation rotates the field (harmonics) and places the vehicle for MET
         # (geodetic position) when MET density drives drag; otherwise only logged (ECEF, RNP).
-        "earth_orientation": (not g["spherical"]) or met_feeds_drag,
-        "spherical_harmonics": not g["spherical"],
-        "ephemeris_de405": g["sun"] or g["moon"],
-        "third_body": g["sun"] or g["moon"],
+        "earth_orientation": (not g.spherical) or met_feeds_drag,
+        "spherical_harmonics": not g.spherical,
+        "ephemeris_de405": tb.any,
+        "third_body": tb.any,
         "atmosphere_met2": met_feeds_drag,
-        "drag": drag_on,
-        "rotation": s["rotation"],
-        "wrenches": bool(s["wrenches"]),
-        "gravity_gradient_torque": s["gravity_gradient_torque"],
+        "drag": dr.enabled,
+        "rotation": rotation,
+        "wrenches": bool(wrenches),
+        "gravity_gradient_torque": models["gravity_gradient_torque"],
     }
     logged = {
         "earth_orientation": True,  # ECEF position and R, N, P are logged in every run
-        "atmosphere_met2": s["atmosphere"]["model"] == "met2",  # MET computed and logged
+        "atmosphere_met2": atm.model == "met2",  # MET computed and logged
     }
     if set(dyn) != set(MODEL_VOCABULARY) or not set(logged) <= set(dyn):
         off = sorted((set(dyn) | set(logged)) ^ set(MODEL_VOCABULARY))
