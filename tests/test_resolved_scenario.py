@@ -116,3 +116,58 @@ def test_engine_config_is_to_contract_of_the_resolved_scenario():
                 assert cfg["ephemeris_dir"] is None
             n += 1
     print(f"{n} contracts equal to to_engine_config")
+
+
+# ---------------------------------------------------------------------------------------------
+# The peer adapters' configure() reads the typed scenario; its decisions are unchanged
+
+PEER_FIXTURE = Path(__file__).resolve().parent / "data" / "peer_configurations_b89f9ec.json"
+
+
+def _peer_adapters() -> dict[str, Any]:
+    from dyncomp.peers.basilisk import BasiliskAdapter
+    from dyncomp.peers.gmat import GmatAdapter
+    from dyncomp.peers.orekit import OrekitAdapter
+
+    return {"orekit": OrekitAdapter(), "basilisk": BasiliskAdapter(), "gmat": GmatAdapter()}
+
+
+def capture_peer_configurations() -> dict[str, Any]:
+    """Per adapter, scenario and ``allow_substitutes``: the refusal message, or the sha256 of
+    the canonical JSON of the configuration (``as_meta()``, the data folder's path replaced by
+    ``<data>``), with ``tool_version()`` replaced by a constant so no tool is needed. The peer
+    fixture was written by this function on commit b89f9ec (before configure() read
+    ``ResolvedScenario``)."""
+    from dyncomp.peers.base import ScenarioRefused
+
+    out: dict[str, Any] = {}
+    for name, adapter in _peer_adapters().items():
+        adapter.tool_version = lambda: "(not run)"  # type: ignore[method-assign]
+        for sid in scenario_ids():
+            for subst in (False, True):
+                key = f"{name} {sid} allow_substitutes={subst}"
+                try:
+                    meta = adapter.configure(load_scenario(sid), allow_substitutes=subst).as_meta()
+                except ScenarioRefused as exc:
+                    out[key] = "refused: " + str(exc)
+                    continue
+                text = canonical_json(meta).replace(str(DATA_DIR), "<data>")
+                out[key] = hashlib.sha256(text.encode("utf-8")).hexdigest()
+    return {"commit": "b89f9ec", "configurations": out}
+
+
+def test_peer_configure_decisions_are_unchanged(data, monkeypatch):
+    """Orekit, Basilisk and GMAT configure() from ``ResolvedScenario``: every refusal message
+    and every configuration of the 29 scenarios (with and without substitutes) equals what the
+    settings-dict adapters of b89f9ec produced (no tool needed: configure() only decides)."""
+    if not PEER_FIXTURE.is_file():
+        raise FileNotFoundError(f"the dict-based adapters' outputs are missing: {PEER_FIXTURE}")
+    monkeypatch.setenv("DYNCOMP_DATA", str(data / "gravity"))
+    old = json.loads(PEER_FIXTURE.read_text(encoding="utf-8"))["configurations"]
+    now = capture_peer_configurations()["configurations"]
+    assert sorted(now) == sorted(old)
+    differ = [k for k in old if now[k] != old[k]]
+    refused = sum(v.startswith("refused") for v in now.values())
+    print(f"{len(now)} adapter decisions compared ({refused} refusals); {len(differ)} differ")
+    assert len(now) == 3 * 29 * 2
+    assert not differ, [(k, old[k], now[k]) for k in differ[:5]]
