@@ -40,6 +40,8 @@ import numpy as np
 
 from dyncomp import __version__
 from dyncomp.catalogue import Scenario
+from dyncomp.catalogue.contract import DataLocator
+from dyncomp.catalogue.resolved import Wrench
 from dyncomp.federates import SCHEMA_VERSION, DyncompRunError
 from dyncomp.logio import FederateLog
 from dyncomp.peers.base import (
@@ -389,24 +391,24 @@ class GmatAdapter(PeerAdapter):
         )
 
     def configure(self, scenario: Scenario, allow_substitutes: bool = False) -> PeerConfiguration:
-        s = scenario.settings
+        r = scenario.resolved
         tc = _TC_KEYS.get(scenario.test_case, scenario.test_case.lower())
         if tc in _REFUSED_TC:
             raise ScenarioRefused(f"GMAT refuses {scenario.id}: {_REFUSED_TC[tc]}")
         if tc not in self.capabilities().criteria:
             raise ScenarioRefused(f"GMAT refuses {scenario.id}: test case {tc} not supported")
-        if s["drag"]["enabled"]:
+        if r.drag.enabled:
             what = (
                 "a constant density"
-                if s["drag"]["density"] == "constant"
-                else f"the {s['atmosphere']['model'].upper()} atmosphere"
+                if r.drag.density == "constant"
+                else f"the {r.atmosphere.model.upper()} atmosphere"
             )
             raise ScenarioRefused(
                 f"GMAT refuses {scenario.id}: its drag needs {what}, which GMAT does not have "
                 "(gmatpy: Jacchia-Roberts, exponential table), and GMAT's atmosphere co-rotates "
                 "with its Earth-fixed frame, not rigidly about J2000 Z as the scenario's wind"
             )
-        if s["gravity_gradient_torque"] and s["rotation"]:
+        if r.gravity_gradient_torque and r.rotation:
             raise ScenarioRefused(
                 f"GMAT refuses {scenario.id}: gravity-gradient torque on a rotating rigid body "
                 "is not modelled by GMAT"
@@ -427,78 +429,78 @@ class GmatAdapter(PeerAdapter):
         notes: list[str] = []
         settings: dict[str, Any] = {}
         # time
-        t = s["time"]
-        epoch_utc = _dt.datetime.fromisoformat(t["epoch_utc"].replace("Z", "+00:00"))
-        epoch_tai = epoch_utc + _dt.timedelta(seconds=t["tai_minus_utc_s"])
+        t = r.time
+        epoch_utc = _dt.datetime.fromisoformat(t.epoch_utc.replace("Z", "+00:00"))
+        epoch_tai = epoch_utc + _dt.timedelta(seconds=t.tai_minus_utc_s)
         if epoch_tai.microsecond % 1000:
             raise ScenarioRefused(
                 f"GMAT refuses {scenario.id}: its Gregorian epoch takes milliseconds; the "
                 f"scenario's TAI epoch {epoch_tai.isoformat()} has finer digits"
             )
         tai_minus_utc_gmat = _tai_minus_utc_real(epoch_utc.date())
-        ut1_minus_utc_gmat = round(t["ut1_minus_tai_s"] + tai_minus_utc_gmat, 7)
+        ut1_minus_utc_gmat = round(t.ut1_minus_tai_s + tai_minus_utc_gmat, 7)
         settings["Sat.DateFormat"] = "TAIGregorian"
         settings["Sat.Epoch"] = _gregorian(epoch_tai)
         settings["time.gmat_tai_minus_utc_s"] = tai_minus_utc_gmat
-        settings["time.scenario_tai_minus_utc_s"] = t["tai_minus_utc_s"]
+        settings["time.scenario_tai_minus_utc_s"] = t.tai_minus_utc_s
         settings["EOP.UT1-UTC_s"] = ut1_minus_utc_gmat
         settings["time.ut1_minus_utc_gmat_s"] = ut1_minus_utc_gmat
         tai_jd = epoch_tai.replace(tzinfo=None) - _dt.datetime(1941, 1, 5, 12)
         settings["time.epoch_tai_gmat_mjd"] = tai_jd.days + tai_jd.seconds / 86400.0
-        st0 = s["initial_state"]
-        settings["Sat.r_j2000_km"] = [x / _KM for x in st0["r_j2000_m"]]
-        settings["Sat.v_j2000_kmps"] = [x / _KM for x in st0["v_j2000_mps"]]
+        st0 = r.initial_state
+        settings["Sat.r_j2000_km"] = [x / _KM for x in st0.r_j2000_m]
+        settings["Sat.v_j2000_kmps"] = [x / _KM for x in st0.v_j2000_mps]
         notes.append(
-            f"epoch given in TAI ({settings['Sat.Epoch']} TAI = {t['epoch_utc']} with the "
-            f"scenario's TAI-UTC {t['tai_minus_utc_s']} s); GMAT's UTC has TAI-UTC "
+            f"epoch given in TAI ({settings['Sat.Epoch']} TAI = {t.epoch_utc} with the "
+            f"scenario's TAI-UTC {t.tai_minus_utc_s} s); GMAT's UTC has TAI-UTC "
             f"{tai_minus_utc_gmat} s, so the EOP file's UT1-UTC is "
-            f"{t['ut1_minus_tai_s']} + {tai_minus_utc_gmat} = {ut1_minus_utc_gmat} s against "
+            f"{t.ut1_minus_tai_s} + {tai_minus_utc_gmat} = {ut1_minus_utc_gmat} s against "
             "GMAT's UTC (UT1-TAI as the scenario's)"
         )
         if self.diagnostic_ut1_minus_utc_s is not None:
             settings["EOP.UT1-UTC_s"] = float(self.diagnostic_ut1_minus_utc_s)
             settings["diagnostic.ut1_minus_utc_s"] = float(self.diagnostic_ut1_minus_utc_s)
-        pm = s["earth"]["polar_motion_xp_yp_arcsec"]
+        pm = r.earth.polar_motion_xp_yp_arcsec
         settings["EOP.x_p_arcsec"], settings["EOP.y_p_arcsec"] = (0.0, 0.0) if pm is None else pm
         settings["EOP.file"] = (
             "constant UT1-UTC, x, y; LOD, dPsi, dEps zero (IERS C04 layout), written by the "
             "adapter over the run's days and named EOP_FILE in our own startup file"
         )
         # Earth and constants
-        e, g = s["earth"], s["gravity"]
-        settings["Earth.EquatorialRadius_km"] = e["r_eq_m"] / _KM
-        settings["Earth.Flattening"] = 1.0 / e["flattening_inv"]
-        settings["Earth.Mu_km3ps2"] = g["mu_earth_m3ps2"] / _KM**3
-        settings["Earth.NutationUpdateInterval_s"] = e["rnp_update_interval_s"]
+        e, g, tb = r.earth, r.gravity, r.third_bodies
+        settings["Earth.EquatorialRadius_km"] = e.r_eq_m / _KM
+        settings["Earth.Flattening"] = 1.0 / e.flattening_inv
+        settings["Earth.Mu_km3ps2"] = g.mu_m3ps2 / _KM**3
+        settings["Earth.NutationUpdateInterval_s"] = e.rnp_update_interval_s
         settings["Earth.RotationDataSource"] = "FK5IAU1980 (GMAT's EarthFixed) with the EOP file"
         settings["SolarSystem.EphemerisSource"] = "DE405"
         settings["SolarSystem.UseTTForEphemeris"] = True
-        settings["Sun.Mu_km3ps2"] = g["mu_sun_m3ps2"] / _KM**3
-        settings["Luna.Mu_km3ps2"] = g["mu_moon_m3ps2"] / _KM**3
+        settings["Sun.Mu_km3ps2"] = tb.mu_sun_m3ps2 / _KM**3
+        settings["Luna.Mu_km3ps2"] = tb.mu_moon_m3ps2 / _KM**3
         notes.append(
             "Earth omega is not a GMAT input: its rotation is GMST (IAU 1982) of UT1 + EqEq; "
             "the scenario's omega only drives the drag wind (no drag here)"
         )
         # gravity
-        if g["degree"] > 0:
-            header = scenario.gravity_field_file()
+        if g.degree > 0:
+            header = DataLocator().gravity_field_file(r)
             assert header is not None
             settings["FM.GravityField.Earth.PotentialFile"] = str(header.path.resolve())
-            settings["FM.GravityField.Earth.Degree"] = g["degree"]
-            settings["FM.GravityField.Earth.Order"] = g["order"]
+            settings["FM.GravityField.Earth.Degree"] = g.degree
+            settings["FM.GravityField.Earth.Order"] = g.order
             notes.append(
                 f"harmonics: GMAT reads the ICGEM .gfc ({header.path.name}) itself (its own "
                 "mu and radius from the header); a .cof converted from it gives identical results"
             )
         else:
             settings["FM.PointMasses"] = ["Earth"]
-        bodies = [b for b, on in (("Sun", g["sun"]), ("Luna", g["moon"])) if on]
+        bodies = [b for b, on in (("Sun", tb.sun), ("Luna", tb.moon)) if on]
         settings["FM.ThirdBodies"] = bodies
         settings["FM.SRP"] = "Off"
         settings["FM.Drag"] = "None"
         settings["FM.RelativisticCorrection"] = "Off"
         # integrator
-        dt = s["logging"]["log_interval_s"]
+        dt = r.logging.log_interval_s
         settings["Prop.Type"] = "PrinceDormand78"
         settings["FM.ErrorControl"] = "None"
         settings["Prop.InitialStepSize_s"] = dt
@@ -511,20 +513,19 @@ class GmatAdapter(PeerAdapter):
             "switching times and resume on the grid"
         )
         settings["ReportFile.Precision"] = 16
-        settings["log.duration_s"] = s["logging"]["duration_s"]
+        settings["log.duration_s"] = r.logging.duration_s
         settings["log.interval_s"] = dt
         settings["rnp"] = (
             "attitude carriers: spacecraft with CoordinateSystemFixed attitudes on EarthFixed, "
             "MOD and TOD axes; their DCMs are T, P and N P; N = (N P) P^T, R = T (N P)^T"
         )
         # mass, rotation and wrenches
-        m = s["mass"]
-        settings["Sat.TotalMass_kg"] = m["mass_kg"]
-        forces = [w for w in s["wrenches"] if any(f != 0.0 for f in w["force_struct_n"])]
-        torques = [w for w in s["wrenches"] if any(q != 0.0 for q in w["torque_struct_nm"])]
+        settings["Sat.TotalMass_kg"] = r.mass.mass_kg
+        forces = [w for w in r.wrenches if any(f != 0.0 for f in w.force_struct_n)]
+        torques = [w for w in r.wrenches if any(q != 0.0 for q in w.torque_struct_nm)]
         if torques:
             raise ScenarioRefused(
-                f"GMAT refuses {scenario.id}: torques ({', '.join(w['name'] for w in torques)}) "
+                f"GMAT refuses {scenario.id}: torques ({', '.join(w.name for w in torques)}) "
                 "need rotational dynamics, which GMAT does not have"
             )
         if forces:
@@ -533,7 +534,7 @@ class GmatAdapter(PeerAdapter):
                 "rotation: the scenario's is a torque-free spin about a principal axis (checked), "
                 "i.e. a constant inertial rate; GMAT's Spinner attitude is that motion exactly"
             )
-        elif s["rotation"]:
+        elif r.rotation:
             notes.append(
                 "rotational dynamics not modelled by GMAT: attitude columns are not logged; "
                 "the translational dynamics of this scenario do not depend on the attitude"
@@ -553,26 +554,26 @@ class GmatAdapter(PeerAdapter):
         )
         return cfg
 
-    def _burns(self, scenario: Scenario, forces: list[dict[str, Any]]) -> dict[str, Any]:
-        s = scenario.settings
-        m = s["mass"]
-        st = s["initial_state"]
-        inertia = np.array(m["inertia_body_kgm2"], dtype=float)
-        r0 = np.array(st["r_j2000_m"], dtype=float)
-        v0 = np.array(st["v_j2000_mps"], dtype=float)
+    def _burns(self, scenario: Scenario, forces: list[Wrench]) -> dict[str, Any]:
+        r = scenario.resolved
+        m = r.mass
+        st, att = r.initial_state, r.initial_state.attitude
+        inertia = np.array(m.inertia_body_kgm2, dtype=float)
+        r0 = np.array(st.r_j2000_m, dtype=float)
+        v0 = np.array(st.v_j2000_mps, dtype=float)
         t_lvlh, w_lvlh = _lvlh(r0, v0)
-        angles = [a * _DEG for a in st["attitude_angles_deg"]]
-        if st["attitude_reference"] == "lvlh":
-            t_lvlh_body = _euler_matrix(st["attitude_sequence"], angles)
+        angles = [a * _DEG for a in att.angles_deg]
+        if att.reference == "lvlh":
+            t_lvlh_body = _euler_matrix(att.sequence, angles)
             t_body = t_lvlh_body @ t_lvlh
         else:
-            t_body = _euler_matrix(st["attitude_sequence"], angles)
-        w_rel = np.array(st["rate_body_degps"], dtype=float) * _DEG
-        if st["rate_reference"] == "lvlh":
+            t_body = _euler_matrix(att.sequence, angles)
+        w_rel = np.array(att.rate_body_degps, dtype=float) * _DEG
+        if att.rate_reference == "lvlh":
             w_body = w_rel + t_body @ t_lvlh.T @ w_lvlh
         else:
             w_body = w_rel
-        if s["rotation"]:
+        if r.rotation:
             lw = inertia @ w_body
             off = np.linalg.norm(np.cross(lw, w_body)) / max(
                 np.linalg.norm(lw) * np.linalg.norm(w_body), 1e-300
@@ -584,28 +585,26 @@ class GmatAdapter(PeerAdapter):
                     "GMAT's kinematic Spinner cannot reproduce it and the thrust direction "
                     "depends on it"
                 )
-        t_sb = np.array(m["t_struct_to_body"], dtype=float)
+        t_sb = np.array(m.t_struct_to_body, dtype=float)
         out: dict[str, Any] = {
-            "Sat.Attitude": "Spinner" if s["rotation"] else "CoordinateSystemFixed (inertial)",
+            "Sat.Attitude": "Spinner" if r.rotation else "CoordinateSystemFixed (inertial)",
             "Sat.AttitudeCoordinateSystem": "EarthMJ2000Eq",
             "Sat.DCM_j2000_to_body": t_body.tolist(),
-            "Sat.AngularVelocity_body_degps": (w_body / _DEG).tolist()
-            if s["rotation"]
-            else [0, 0, 0],
+            "Sat.AngularVelocity_body_degps": (w_body / _DEG).tolist() if r.rotation else [0, 0, 0],
             "Tank.FuelMass_kg": 1.0,
-            "Sat.DryMass_kg": m["mass_kg"] - 1.0,
+            "Sat.DryMass_kg": m.mass_kg - 1.0,
             "Thruster.DecrementMass": False,
             "Thruster.Axes": "SpacecraftBody",
             "burns": [],
         }
         for w in forces:
-            f_body = t_sb @ np.array(w["force_struct_n"], dtype=float)
+            f_body = t_sb @ np.array(w.force_struct_n, dtype=float)
             mag = float(np.linalg.norm(f_body))
             out["burns"].append(
                 {
-                    "name": w["name"],
-                    "t_on_s": w["t_on_s"],
-                    "t_off_s": w["t_off_s"],
+                    "name": w.name,
+                    "t_on_s": w.t_on_s,
+                    "t_off_s": w.t_off_s,
                     "thrust_N": mag,
                     "direction_body": (f_body / mag).tolist(),
                 }
