@@ -4,11 +4,13 @@ Scenario files are TOML (``dyncomp/scenarios``, format in ``docs/scenario_format
 
     from dyncomp.catalogue import list_scenarios, load_scenario
     sc = load_scenario("RUN_2")
+    sc.resolved                       # the typed ResolvedScenario (SI, no machine paths)
     sc.settings                       # resolved, human-facing settings
     sc.required_models()              # e.g. ["point_mass_gravity", "earth_orientation", ...]
     sc.to_engine_config("reference")  # the dict of crates/dyncomp_sim/src/config.rs
 """
 
+from dyncomp.catalogue.contract import DataLocator, LocatedData, to_contract
 from dyncomp.catalogue.datapath import (
     GfcHeader,
     data_search_path,
@@ -17,6 +19,7 @@ from dyncomp.catalogue.datapath import (
     register_data_dir,
 )
 from dyncomp.catalogue.io import write_text_atomic
+from dyncomp.catalogue.resolved import ResolvedScenario
 from dyncomp.catalogue.scenario import (
     MODEL_VOCABULARY,
     MODES,
@@ -37,7 +40,10 @@ __all__ = [
     "MODEL_VOCABULARY",
     "MODES",
     "TEST_CASES",
+    "DataLocator",
     "GfcHeader",
+    "LocatedData",
+    "ResolvedScenario",
     "Scenario",
     "ScenarioInfo",
     "canonical_json",
@@ -52,5 +58,6 @@ __all__ = [
     "resolve_file",
     "scenario_ids",
     "test_cases",
+    "to_contract",
     "write_text_atomic",
 ]
