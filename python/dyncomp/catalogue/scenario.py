@@ -362,6 +362,25 @@ def _check_mass(file: Path, prefix: str, m: dict[str, Any]) -> None:
         )
 
 
+def _v3(x: list[float]) -> tuple[float, float, float]:
+    return (float(x[0]), float(x[1]), float(x[2]))
+
+
+def _m3(x: list[list[float]]) -> tuple[tuple[float, float, float], ...]:
+    return tuple(_v3(row) for row in x)
+
+
+def _check_wrench(file: Path, name: str, w: dict[str, Any]) -> None:
+    if not w["t_off_s"] > w["t_on_s"]:
+        raise fail(
+            file,
+            f"{name}.t_off_s",
+            f"t_off_s ({w['t_off_s']}) must be greater than t_on_s ({w['t_on_s']})",
+        )
+    if w["t_on_s"] < 0.0:
+        raise fail(file, f"{name}.t_on_s", f"must be >= 0, got {w['t_on_s']}")
+
+
 def _circular_state(mu: float, period_s: float, r_plane: list[float], v_plane: list[float]):
     """Circular orbit of the given period in the plane of (r_plane, v_plane), starting on the
     direction of r_plane: a = (mu (T / 2 pi)^2)^(1/3) (Kepler's third law)."""
@@ -637,7 +656,7 @@ def resolve_file(path: Path, fragment_dir: Path = FRAGMENT_DIR) -> Scenario:
             orbit_path, f"{use['orbit']}.r_j2000_m", "the initial position is inside the Earth"
         )
 
-    wrenches = []
+    wrenches: list[Wrench] = []
     for i, wname in enumerate(use["wrenches"]):
         try:
             w, wpath = frags.get("wrenches", wname, path)
@@ -645,23 +664,16 @@ def resolve_file(path: Path, fragment_dir: Path = FRAGMENT_DIR) -> Scenario:
             raise DyncompInputError(
                 str(exc).replace("key 'use.wrenches'", f"key 'use.wrenches[{i}]'")
             ) from None
-        if not w["t_off_s"] > w["t_on_s"]:
-            raise fail(
-                wpath,
-                f"{wname}.t_off_s",
-                f"t_off_s ({w['t_off_s']}) must be greater than t_on_s ({w['t_on_s']})",
-            )
-        if w["t_on_s"] < 0.0:
-            raise fail(wpath, f"{wname}.t_on_s", f"must be >= 0, got {w['t_on_s']}")
+        _check_wrench(wpath, wname, w)
         wrenches.append(
-            {
-                "name": wname,
-                "description": w["description"],
-                "force_struct_n": w["force_struct_n"],
-                "torque_struct_nm": w["torque_struct_nm"],
-                "t_on_s": w["t_on_s"],
-                "t_off_s": w["t_off_s"],
-            }
+            Wrench(
+                name=wname,
+                description=w["description"],
+                force_struct_n=_v3(w["force_struct_n"]),
+                torque_struct_nm=_v3(w["torque_struct_nm"]),
+                t_on_s=w["t_on_s"],
+                t_off_s=w["t_off_s"],
+            )
         )
 
     epoch = time["epoch_utc"]
@@ -672,12 +684,6 @@ def resolve_file(path: Path, fragment_dir: Path = FRAGMENT_DIR) -> Scenario:
 
     ephemeris = third["ephemeris"] if (models["sun"] or models["moon"]) else None
     pm = earth.get("polar_motion_xp_yp_arcsec")
-
-    def v3(x: list[float]) -> tuple[float, float, float]:
-        return (float(x[0]), float(x[1]), float(x[2]))
-
-    def m3(x: list[list[float]]) -> tuple[tuple[float, float, float], ...]:
-        return tuple(v3(row) for row in x)
 
     gravity = GravityField(
         name=use["gravity_field"],
@@ -711,17 +717,7 @@ def resolve_file(path: Path, fragment_dir: Path = FRAGMENT_DIR) -> Scenario:
         wind_scale=drag["wind_scale"],
         wind_omega_radps=drag["wind_scale"] * earth["omega_radps"],
     )
-    wrenches_r = tuple(
-        Wrench(
-            name=w["name"],
-            description=w["description"],
-            force_struct_n=v3(w["force_struct_n"]),
-            torque_struct_nm=v3(w["torque_struct_nm"]),
-            t_on_s=w["t_on_s"],
-            t_off_s=w["t_off_s"],
-        )
-        for w in wrenches
-    )
+    wrenches_r = tuple(wrenches)
     required, logged_only = _models(
         gravity, third_bodies, atmosphere, drag_r, models["rotation"], wrenches_r, models
     )
@@ -756,22 +752,22 @@ def resolve_file(path: Path, fragment_dir: Path = FRAGMENT_DIR) -> Scenario:
         mass=MassProperties(
             name=use["mass"],
             mass_kg=mass["mass_kg"],
-            cm_struct_m=v3(mass["cm_struct_m"]),
-            inertia_body_kgm2=m3(mass["inertia_body_kgm2"]),  # type: ignore[arg-type]
-            t_struct_to_body=m3(mass["t_struct_to_body"]),  # type: ignore[arg-type]
+            cm_struct_m=_v3(mass["cm_struct_m"]),
+            inertia_body_kgm2=_m3(mass["inertia_body_kgm2"]),  # type: ignore[arg-type]
+            t_struct_to_body=_m3(mass["t_struct_to_body"]),  # type: ignore[arg-type]
         ),
         initial_state=InitialState(
             orbit=use["orbit"],
             orbit_derivation=derivation,
-            r_j2000_m=v3(r),
-            v_j2000_mps=v3(v),
+            r_j2000_m=_v3(r),
+            v_j2000_mps=_v3(v),
             attitude=Attitude(
                 name=use["attitude"],
                 reference=att["reference"],
                 sequence=att["sequence"],
-                angles_deg=v3(att["angles_deg"]),
+                angles_deg=_v3(att["angles_deg"]),
                 rate_reference=att["rate_reference"],
-                rate_body_degps=v3(att["rate_body_degps"]),
+                rate_body_degps=_v3(att["rate_body_degps"]),
             ),
         ),
         rotation=models["rotation"],
@@ -841,8 +837,8 @@ def check_fragments(fragment_dir: Path = FRAGMENT_DIR) -> dict[str, int]:
             frag, fpath = frags.get(use_key, name, fragment_dir / fname)
             if use_key == "mass":
                 _check_mass(fpath, name, frag)
-            if use_key == "wrenches" and not frag["t_off_s"] > frag["t_on_s"]:
-                raise fail(fpath, f"{name}.t_off_s", "must be greater than t_on_s")
+            if use_key == "wrenches":
+                _check_wrench(fpath, name, frag)
             counts[use_key] = counts.get(use_key, 0) + 1
     counts["differences"] = len(frags.differences())
     counts["test_cases"] = len(frags.test_cases())
