@@ -376,3 +376,35 @@ def test_every_contract_validates_against_the_engines_schema():
     )
     bad["atmosphere"]["model"] = "msis"
     assert not validator.is_valid(bad)
+
+
+def test_python_vocabularies_are_the_schemas_enumerations():
+    """The values the catalogue and to_contract accept are those the engine's serde enums
+    accept: policy presets and explicit policies, atmosphere models, attitude frames."""
+    from dyncomp.catalogue._schema import FRAMES
+    from dyncomp.catalogue.contract import POLICY_PRESETS, POLICY_VALUES
+    from dyncomp.catalogue.scenario import MODELS_SCHEMA
+
+    if not SCHEMA.is_file():
+        raise FileNotFoundError(f"the engine's contract schema is missing: {SCHEMA}")
+    defs = json.loads(SCHEMA.read_text(encoding="utf-8"))["definitions"]
+
+    def values(name: str) -> set[str]:
+        out: set[str] = set()
+        for alt in defs[name].get("oneOf", [defs[name]]):
+            out |= set(alt.get("enum", [])) | set(alt.get("required", []))
+        return out
+
+    pairs = {
+        "PolicyPreset": set(POLICY_PRESETS),
+        "EarthOrientationPolicy": set(POLICY_VALUES["earth_orientation"]),
+        "ThirdBodyFormula": set(POLICY_VALUES["third_body"]),
+        "DragInputHold": set(POLICY_VALUES["drag_inputs"]),
+        "QuaternionNormalisation": set(POLICY_VALUES["quaternion_normalisation"]),
+        "AtmosphereModel": set(MODELS_SCHEMA["atmosphere"].choices),
+        "AttitudeReference": set(FRAMES),
+    }
+    for name, ours in pairs.items():
+        print(f"{name}: schema {sorted(values(name))}, Python {sorted(ours)}")
+        assert values(name) == ours, name
+    assert set(defs["Policies"]["required"]) == set(POLICY_VALUES)
