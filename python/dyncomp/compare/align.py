@@ -27,16 +27,20 @@ _T = mat_columns("T_j2000_body")
 
 
 def common_time_indices(ta: np.ndarray, tb: np.ndarray, tol: float = TIME_TOL_S):
-    """Index arrays (ia, ib) of the times present in both (|Δt| ≤ tol)."""
-    j = np.clip(np.searchsorted(tb, ta), 1, max(len(tb) - 1, 1))
-    ia, ib = [], []
-    for i, k in enumerate(j):
-        for kk in (k - 1, k):
-            if 0 <= kk < len(tb) and abs(tb[kk] - ta[i]) <= tol:
-                ia.append(i)
-                ib.append(kk)
-                break
-    return np.array(ia, dtype=int), np.array(ib, dtype=int)
+    """Index arrays (ia, ib) of the times present in both (|Δt| ≤ tol): for each time of A,
+    the neighbour of B below its insertion point if it is close enough, else the one above."""
+    ta, tb = np.asarray(ta, dtype=float), np.asarray(tb, dtype=float)
+    nb = len(tb)
+    j = np.clip(np.searchsorted(tb, ta), 1, max(nb - 1, 1))
+    if nb == 0:
+        return np.array([], dtype=int), np.array([], dtype=int)
+    lo, hi = j - 1, j
+    in_hi = hi < nb
+    m_lo = np.abs(tb[lo] - ta) <= tol
+    m_hi = ~m_lo & in_hi & (np.abs(tb[np.minimum(hi, nb - 1)] - ta) <= tol)
+    ia = np.flatnonzero(m_lo | m_hi)
+    ib = np.where(m_lo, lo, hi)[ia]
+    return ia.astype(int), ib.astype(int)
 
 
 def hermite_eval(tn: np.ndarray, derivs: list[np.ndarray], tau: float) -> tuple[np.ndarray, ...]:
@@ -199,6 +203,16 @@ def interpolate_log(log: FederateLog, tau: np.ndarray, skip_cols: set[str] | Non
     return columns, kept, notes
 
 
+def _take_rows(cols: dict[str, np.ndarray], idx: np.ndarray) -> dict[str, np.ndarray]:
+    """The rows ``idx`` of every column: views (no copy) when they are a contiguous run,
+    as when two logs share every time; the callers never write into the columns."""
+    n = len(idx)
+    if n and idx[-1] - idx[0] + 1 == n and (n == 1 or bool(np.all(np.diff(idx) == 1))):
+        sl = slice(int(idx[0]), int(idx[0]) + n)
+        return {c: v[sl] for c, v in cols.items()}
+    return {c: v[idx] for c, v in cols.items()}
+
+
 def _median_step(t: np.ndarray) -> float:
     return float(np.median(np.diff(t))) if len(t) > 1 else np.inf
 
@@ -216,8 +230,8 @@ def align(a: FederateLog, b: FederateLog, unset_a: set[str], unset_b: set[str]):
             "interpolated": None,
             "tolerance_s": TIME_TOL_S,
         }
-        ca = {c: v[ia] for c, v in a.columns.items()}
-        cb = {c: v[ib] for c, v in b.columns.items()}
+        ca = _take_rows(a.columns, ia)
+        cb = _take_rows(b.columns, ib)
         cb["t_s"] = ca["t_s"].copy()
         return ca, cb, info
     # no common time: interpolate the denser log onto the sparser log's times

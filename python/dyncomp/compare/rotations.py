@@ -65,37 +65,38 @@ def quat_to_mat(q: np.ndarray) -> np.ndarray:
 
 @quiet
 def mat_to_quat(T: np.ndarray) -> np.ndarray:
-    """Inverse of :func:`quat_to_mat` (Shepperd's choice of the largest component), s >= 0."""
+    """Inverse of :func:`quat_to_mat` (Shepperd's choice of the largest component), s >= 0.
+
+    Vectorised over the stack: each row is computed by the same floating-point operations
+    in the same order as a row-by-row evaluation would use (the results are bit-identical)."""
     T = np.asarray(T, dtype=float)
     n = len(T)
     q = np.empty((n, 4))
-    tr = T[:, 0, 0] + T[:, 1, 1] + T[:, 2, 2]
-    cand = np.stack(
-        [1 + tr, 1 + 2 * T[:, 0, 0] - tr, 1 + 2 * T[:, 1, 1] - tr, 1 + 2 * T[:, 2, 2] - tr], axis=1
-    )
+    t00, t11, t22 = T[:, 0, 0], T[:, 1, 1], T[:, 2, 2]
+    tr = t00 + t11 + t22
+    cand = np.stack([1 + tr, 1 + 2 * t00 - tr, 1 + 2 * t11 - tr, 1 + 2 * t22 - tr], axis=1)
     big = np.argmax(cand, axis=1)
-    for i in range(n):
-        t = T[i]
-        k = big[i]
-        r = 0.5 * np.sqrt(cand[i, k])  # |component k|
+    r = 0.5 * np.sqrt(cand[np.arange(n), big])  # |component k|
+    with np.errstate(divide="ignore"):
         f = 0.25 / r
-        if k == 0:
-            s = r
-            x, y, z = (t[2, 1] - t[1, 2]) * f, (t[0, 2] - t[2, 0]) * f, (t[1, 0] - t[0, 1]) * f
-        elif k == 1:
-            x = r
-            s = (t[2, 1] - t[1, 2]) * f
-            y, z = (t[0, 1] + t[1, 0]) * f, (t[0, 2] + t[2, 0]) * f
-        elif k == 2:
-            y = r
-            s = (t[0, 2] - t[2, 0]) * f
-            x, z = (t[0, 1] + t[1, 0]) * f, (t[1, 2] + t[2, 1]) * f
-        else:
-            z = r
-            s = (t[1, 0] - t[0, 1]) * f
-            x, y = (t[0, 2] + t[2, 0]) * f, (t[1, 2] + t[2, 1]) * f
-        qi = np.array([s, x, y, z])
-        q[i] = -qi if s < 0 else qi
+    d21, d02, d10 = T[:, 2, 1] - T[:, 1, 2], T[:, 0, 2] - T[:, 2, 0], T[:, 1, 0] - T[:, 0, 1]
+    s01, s02, s12 = T[:, 0, 1] + T[:, 1, 0], T[:, 0, 2] + T[:, 2, 0], T[:, 1, 2] + T[:, 2, 1]
+    # (component k, then the other three as (index, numerator)) for k = s, x, y, z
+    cases = (
+        ((1, d21), (2, d02), (3, d10)),
+        ((0, d21), (2, s01), (3, s02)),
+        ((0, d02), (1, s01), (3, s12)),
+        ((0, d10), (1, s02), (2, s12)),
+    )
+    for k, others in enumerate(cases):
+        m = big == k
+        if not m.any():
+            continue
+        q[m, k] = r[m]
+        for j, num in others:
+            q[m, j] = num[m] * f[m]
+    neg = q[:, 0] < 0
+    q[neg] = -q[neg]
     return q
 
 

@@ -1,0 +1,99 @@
+"""`dyncomp compare` of two 32 Hz logs of a whole run (not a test: it prints, it does not assert).
+
+    python benchmarks/compare_32hz.py [--scenario RUN_7D] [--cache DIR] [--repeat 3]
+
+Generates, once, into ``--cache`` (default ``.bench_cache/`` in the working directory) two
+Parquet logs of the parity federate (JEOD RK4 at 0.03125 s) logging every 0.03125 s: 921,601
+rows each for an 8 h scenario, every Appendix A column the scenario logs. Log B is log A with
+1e-6 m added to r_j2000_x (so the comparison has a non-zero, known difference to find). Then
+runs ``dyncomp compare A B`` in a subprocess ``--repeat`` times and prints the best wall time,
+the peak RSS of the child (``resource.getrusage(RUSAGE_CHILDREN)``), the two logs' size in RAM
+(rows x columns x 8 bytes, both logs) and the ratios against issue 13's targets (<= 1 s end to
+end; memory <= 3x the two logs).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+DT_LOG = 0.03125
+
+
+def generate(scenario_id: str, cache: Path) -> tuple[Path, Path]:
+    """The two cached logs (generated on the first call)."""
+    a_path = cache / f"{scenario_id}_32hz_A.parquet"
+    b_path = cache / f"{scenario_id}_32hz_B.parquet"
+    if a_path.exists() and b_path.exists():
+        return a_path, b_path
+    from dyncomp import _core
+    from dyncomp.catalogue import load_scenario
+    from dyncomp.federates import _base_meta, check_models
+    from dyncomp.logio import FederateLog, write_log
+
+    sc = load_scenario(scenario_id)
+    check_models(sc)
+    cfg = sc.to_engine_config("reference-parity")
+    cfg["log_interval_s"] = DT_LOG
+    t0 = time.perf_counter()
+    out = _core.run_scenario(json.dumps(cfg))
+    print(
+        f"generated {scenario_id} parity at {DT_LOG} s logging in {time.perf_counter() - t0:.1f} s"
+    )
+    columns = {k: np.asarray(v, dtype=float) for k, v in out["columns"].items()}
+    meta = _base_meta(sc, cfg, "dyncomp-reference-parity")
+    meta["models"] = dict(out["models"], integrator=cfg["integrator"])
+    meta["constants"] = dict(out["constants_start"])
+    meta["constants_end"] = dict(out["constants_end"])
+    cache.mkdir(parents=True, exist_ok=True)
+    write_log(FederateLog(columns=columns, meta=meta), a_path)
+    cb = dict(columns)
+    cb["r_j2000_x_m"] = columns["r_j2000_x_m"] + 1e-6
+    meta_b = dict(meta, federate="dyncomp-reference-parity-shifted")
+    write_log(FederateLog(columns=cb, meta=meta_b), b_path)
+    return a_path, b_path
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scenario", default="RUN_7D")
+    ap.add_argument("--cache", type=Path, default=Path(".bench_cache"))
+    ap.add_argument("--repeat", type=int, default=3)
+    args = ap.parse_args()
+    a_path, b_path = generate(args.scenario, args.cache)
+    import pyarrow.parquet as pq
+
+    md = pq.read_metadata(a_path)
+    rows, ncols = md.num_rows, md.num_columns
+    ram_logs = 2 * rows * ncols * 8
+    best = float("inf")
+    rc = None
+    for _ in range(args.repeat):
+        t0 = time.perf_counter()
+        p = subprocess.run(
+            [sys.executable, "-m", "dyncomp", "compare", str(a_path), str(b_path)],
+            capture_output=True,
+            text=True,
+        )
+        best = min(best, time.perf_counter() - t0)
+        rc = p.returncode
+        if rc not in (0, 1):
+            print(p.stdout, p.stderr)
+            raise SystemExit(f"dyncomp compare failed with exit code {rc}")
+    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024  # KiB on Linux
+    print(p.stdout.strip().splitlines()[-1] if p.stdout.strip() else "(no output)")
+    print(f"logs: {rows} rows x {ncols} columns each; two logs in RAM {ram_logs / 1e6:.0f} MB")
+    print(f"dyncomp compare: best wall {best:.2f} s of {args.repeat} (exit {rc})")
+    print(f"  wall / 1 s target            = {best / 1.0:.2f}")
+    print(f"  peak RSS {peak / 1e6:.0f} MB; / two logs = {peak / ram_logs:.2f} (target <= 3)")
+
+
+if __name__ == "__main__":
+    main()
