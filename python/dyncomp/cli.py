@@ -13,22 +13,9 @@ import sys
 from pathlib import Path
 
 from dyncomp import DyncompInputError, __version__
+from dyncomp.errors import os_error_line
 
 EXIT_OK, EXIT_FAIL, EXIT_INPUT, EXIT_ENGINE = 0, 1, 2, 3
-
-
-def os_error_line(exc: OSError, target: str | None = None) -> str:
-    """One line for a failed file operation: the path at fault, the reason, the target."""
-    path = exc.filename if exc.filename is not None else target
-    reason = exc.strerror or str(exc)
-    if isinstance(exc, (FileExistsError, NotADirectoryError)):
-        reason += " (a part of the path is a regular file, not a folder)"
-    line = f"{path}: {reason}" if path is not None else reason
-    if exc.filename2 is not None:
-        line += f" (-> {exc.filename2})"
-    if target is not None and str(target) != str(path):
-        line += f" (while writing {target})"
-    return line
 
 
 def _cmd_list(args: argparse.Namespace) -> int:

@@ -542,7 +542,7 @@ def _failure(stage: str, subject: str, exc: BaseException, scenario: str = "") -
     if isinstance(exc, DyncompInputError):
         return Failure(stage, subject, str(exc), 2, scenario)
     if isinstance(exc, OSError):
-        from dyncomp.cli import os_error_line
+        from dyncomp.errors import os_error_line
 
         return Failure(stage, subject, os_error_line(exc), 2, scenario)
     if isinstance(exc, DyncompRunError):

@@ -20,9 +20,9 @@ import numpy as np
 
 from dyncomp.analytic import libration as lib
 from dyncomp.analytic.kepler import KeplerOrbit, osculating_elements, propagate
-from dyncomp.compare.rotations import lvlh_matrix, rotation_angle
 from dyncomp.logio import FederateLog
 from dyncomp.results import Finding, Verdict
+from dyncomp.rotations import lvlh_matrix, rotation_angle
 
 PASS, FAIL, INFO = Verdict.PASS, Verdict.FAIL, Verdict.INFO
 

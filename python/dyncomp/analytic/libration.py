@@ -232,7 +232,7 @@ def pendulum_pitch(n_radps: float, k: float, theta0_rad: float, thetadot0_radps:
 def initial_rotation(cfg: dict) -> tuple[np.ndarray, np.ndarray]:
     """(T_j2000_body, inertial angular velocity in body axes [rad/s]) at t = 0 from the resolved
     engine config (SCENARIOS.md 10.2-10.4; LVLH references only)."""
-    from dyncomp.compare.rotations import euler_to_mat
+    from dyncomp.rotations import euler_to_mat
 
     st = cfg["initial_state"]
     if st["attitude_reference"] != "lvlh" or st["rate_reference"] != "lvlh":
@@ -254,7 +254,7 @@ def initial_rotation(cfg: dict) -> tuple[np.ndarray, np.ndarray]:
 
 def initial_pitch_rate(cfg: dict) -> tuple[float, float]:
     """(theta0, theta0') of the pitch angle relative to LVLH at t = 0, from the config."""
-    from dyncomp.compare.rotations import euler_to_mat
+    from dyncomp.rotations import euler_to_mat
 
     st = cfg["initial_state"]
     t_lvlh_body = euler_to_mat(
@@ -276,7 +276,7 @@ def linear_out_of_plane(cfg: dict, k: float, n_radps: float) -> dict[str, float]
     phi'' + w^2 phi = w^2 phi_c with w^2 = n^2 (1 + 3 k) and the mean
     phi_c = -n I_a s / (I_t w^2) = -(1 - k) s / (n (1 + 3 k)); the amplitude about that mean
     is sqrt((phi0 - phi_c)^2 + (phi0' / w)^2)."""
-    from dyncomp.compare.rotations import euler_to_mat
+    from dyncomp.rotations import euler_to_mat
 
     st = cfg["initial_state"]
     t_lvlh_body = euler_to_mat(
@@ -417,7 +417,7 @@ def orbit_period(cfg: dict) -> tuple[float, float, float]:
 
 def analyse_libration(log, cfg: dict) -> LibrationAnalysis:
     """Measure a TC10 log and compute every expectation (module docstring)."""
-    from dyncomp.compare.rotations import rotation_angle
+    from dyncomp.rotations import rotation_angle
 
     t, pitch, oop = log_libration_angles(log)
     t_orb, n, ecc = orbit_period(cfg)

@@ -15,28 +15,15 @@ from math import factorial
 
 import numpy as np
 
-from dyncomp.compare.rotations import mat_to_quat, quat_to_mat, quiet, slerp
 from dyncomp.logio import FederateLog, mat_columns, vec_columns
+from dyncomp.rotations import mat_to_quat, quat_to_mat, quiet, slerp
+from dyncomp.timegrid import TIME_TOL_S, common_time_indices
 
-TIME_TOL_S = 1e-9
 _R = vec_columns("r_j2000", "m")
 _V = vec_columns("v_j2000", "mps")
 _A = vec_columns("a_j2000", "mps2")
 _Q = ["q_j2000_body_s", "q_j2000_body_x", "q_j2000_body_y", "q_j2000_body_z"]
 _T = mat_columns("T_j2000_body")
-
-
-def common_time_indices(ta: np.ndarray, tb: np.ndarray, tol: float = TIME_TOL_S):
-    """Index arrays (ia, ib) of the times present in both (|Δt| ≤ tol)."""
-    j = np.clip(np.searchsorted(tb, ta), 1, max(len(tb) - 1, 1))
-    ia, ib = [], []
-    for i, k in enumerate(j):
-        for kk in (k - 1, k):
-            if 0 <= kk < len(tb) and abs(tb[kk] - ta[i]) <= tol:
-                ia.append(i)
-                ib.append(kk)
-                break
-    return np.array(ia, dtype=int), np.array(ib, dtype=int)
 
 
 def hermite_eval(tn: np.ndarray, derivs: list[np.ndarray], tau: float) -> tuple[np.ndarray, ...]:

@@ -42,7 +42,7 @@ def main_compare(argv: list[str]) -> int:
         print(f"dyncomp compare: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:
-        from dyncomp.cli import os_error_line
+        from dyncomp.errors import os_error_line
 
         print(f"dyncomp compare: error: {os_error_line(e)}", file=sys.stderr)
         return 2
@@ -58,7 +58,7 @@ def main_compare(argv: list[str]) -> int:
         if args.html:
             write_html(rs, args.html)
     except OSError as e:
-        from dyncomp.cli import os_error_line
+        from dyncomp.errors import os_error_line
 
         print(f"dyncomp compare: error writing report: {os_error_line(e)}", file=sys.stderr)
         return 2

@@ -186,7 +186,7 @@ def export_aem(
     if all(n in log.columns for n in qn):
         q = np.column_stack([log.columns[n] for n in qn])
     else:
-        from dyncomp.compare.rotations import mat_to_quat
+        from dyncomp.rotations import mat_to_quat
 
         _check(log, [f"T_j2000_body_{i}{j}" for i in range(3) for j in range(3)], "AEM")
         q = mat_to_quat(log.mat("T_j2000_body"))

@@ -57,7 +57,7 @@ def main_export(argv: list[str]) -> int:
         print(f"dyncomp export: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:
-        from dyncomp.cli import os_error_line
+        from dyncomp.errors import os_error_line
 
         print(f"dyncomp export: error: {os_error_line(e, args.out)}", file=sys.stderr)
         return 2

@@ -688,7 +688,7 @@ def _aem_to_columns(
             f"quaternion sign: first row s >= 0, then continuity: {flips} row(s) "
             "negated (q and -q are one attitude)"
         )
-        from dyncomp.compare.rotations import quat_to_mat
+        from dyncomp.rotations import quat_to_mat
 
         T = quat_to_mat(q)
         conv.append(
@@ -710,7 +710,7 @@ def _aem_to_columns(
             f"Euler angles (deg -> rad) of sequence {seq}: T = M_k(a3) M_j(a2) M_i(a1) "
             "(passive rotations)" + ("" if to_body else ", transposed (body -> J2000)")
         )
-        from dyncomp.compare.rotations import mat_to_quat
+        from dyncomp.rotations import mat_to_quat
 
         q, flips = sign_continuity(mat_to_quat(T))
         conv.append(f"quaternion from T (Shepperd), sign continuity: {flips} row(s) negated")

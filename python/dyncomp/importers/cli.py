@@ -85,7 +85,7 @@ def main_import(argv: list[str]) -> int:
         print(f"dyncomp import: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:
-        from dyncomp.cli import os_error_line
+        from dyncomp.errors import os_error_line
 
         print(f"dyncomp import: error: {os_error_line(e, args.out)}", file=sys.stderr)
         return 2

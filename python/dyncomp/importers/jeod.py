@@ -25,7 +25,6 @@ from pathlib import Path
 import numpy as np
 
 from dyncomp import DyncompInputError
-from dyncomp.compare.align import common_time_indices
 from dyncomp.logio import (
     COLUMN_INFO,
     SCHEMA_VERSION,
@@ -40,6 +39,7 @@ from dyncomp.logio import (
     validate_log,
     vec_columns,
 )
+from dyncomp.timegrid import common_time_indices
 
 JEOD_FEDERATE = "jeod"
 JEOD_VERSION = "5.x (as built, GGM05C)"
