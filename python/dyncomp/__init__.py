@@ -3,9 +3,20 @@
 The reference federate's physics lives in the Rust extension ``dyncomp._core``; this
 package holds the scenario catalogue, log IO, importers, the comparison engine, reports
 and the command line.
+
+The public API (docs/example.md walks through it):
+
+* :func:`load_scenario` -- a scenario of the catalogue;
+* :func:`run` -- one federate on one scenario, a :class:`FederateLog`;
+* :func:`read_log` -- a log file of any federate;
+* :func:`compare` -- two logs under the paper's criteria, a :class:`dyncomp.results.Comparison`;
+* :class:`Simulation` -- the reference federate, stepped;
+* :class:`FederateLog` -- a log: columns and metadata;
+* :class:`DyncompInputError` -- bad input, with a message naming file, row and column.
 """
 
 from importlib.metadata import PackageNotFoundError, version
+from typing import TYPE_CHECKING, Any
 
 try:
     __version__ = version("dyncomp")
@@ -18,18 +29,51 @@ class DyncompInputError(ValueError):
     the file, row and column (or key) at fault and what is allowed."""
 
 
-def __getattr__(name: str):
-    # lazy: dyncomp.logio imports this module; dyncomp.Simulation needs the catalogue and the
-    # extension, which the package import does not load
-    if name == "FederateLog":
-        from dyncomp.logio import FederateLog
+#: public name -> module defining it; imported on first use (``import dyncomp`` stays cheap:
+#: no numpy, no pyarrow, no extension)
+_LAZY = {
+    "load_scenario": "dyncomp.api",
+    "run": "dyncomp.api",
+    "read_log": "dyncomp.api",
+    # the subpackage dyncomp.compare, callable: dyncomp.compare(a, b) is dyncomp.api.compare
+    "compare": "dyncomp.compare",
+    "FederateLog": "dyncomp.logio",
+    "Simulation": "dyncomp.simulation",
+}
 
-        return FederateLog
-    if name == "Simulation":
-        from dyncomp.simulation import Simulation
+if TYPE_CHECKING:
+    from dyncomp import compare
+    from dyncomp.api import load_scenario, read_log, run
+    from dyncomp.logio import FederateLog
+    from dyncomp.simulation import Simulation
 
-        return Simulation
-    raise AttributeError(f"module 'dyncomp' has no attribute {name!r}")
+
+def __getattr__(name: str) -> Any:
+    # lazy: dyncomp.logio imports this module (DyncompInputError); the API needs the catalogue,
+    # numpy and the extension, which the package import does not load
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'dyncomp' has no attribute {name!r}")
+    import importlib
+
+    value = importlib.import_module(module)
+    if module != f"dyncomp.{name}":
+        value = getattr(value, name)
+    globals()[name] = value
+    return value
 
 
-__all__ = ["DyncompInputError", "FederateLog", "Simulation", "__version__"]
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
+
+__all__ = [
+    "DyncompInputError",
+    "FederateLog",
+    "Simulation",
+    "__version__",
+    "compare",
+    "load_scenario",
+    "read_log",
+    "run",
+]

@@ -87,7 +87,7 @@ def _finding(crit: Criterion, verdict: Verdict, value_si: float | None = None, *
         binding=crit.kind == "pass",
         origin="criterion",
         quantity=crit.quantity,
-        series=None if series is None else np.asarray(series, dtype=float) / scale,
+        series=np.empty(0) if series is None else np.asarray(series, dtype=float) / scale,
         **kw,
     )
 
@@ -113,7 +113,7 @@ def _blank_unset(cols: dict[str, np.ndarray], log: FederateLog) -> int:
 
 def _resolve(a: FederateLog, b: FederateLog, criteria: str) -> tuple[CriteriaSet, str, list]:
     sa, sb = a.meta.get("scenario"), b.meta.get("scenario")
-    notes = []
+    notes: list[str] = []
     if criteria.strip().upper() == "AUTO":
         if not sa or not sb:
             raise DyncompInputError(
@@ -192,7 +192,7 @@ def _coverage(
         return None, [f"run span not checked: scenario {scenario} is not in the catalogue"]
     duration, step = span
     n_full = round(duration / step) + 1
-    notes = []
+    notes: list[str] = []
     lo, hi = float(t[0]), float(t[-1])
     if lo > step + _T_TOL_S or hi < duration - step - _T_TOL_S:
         return f"common rows cover {lo:g}-{hi:g} s of 0-{duration:g} s", notes
