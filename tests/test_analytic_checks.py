@@ -49,6 +49,7 @@ def _pick(res, cid, sid=None):
     return got
 
 
+@pytest.mark.slow
 def test_every_check_passes_on_the_reference_federate(results):
     res = results["reference"]
     _show(res)
@@ -206,6 +207,7 @@ def _with_pitch_scaled(log, factor):
     return b
 
 
+@pytest.mark.slow
 def test_broken_tc10_fails(logs):
     sid = "PAPER_10A"
     amp = _with_pitch_scaled(logs[(sid, "reference")], 1.05)
@@ -224,6 +226,7 @@ def test_broken_tc10_fails(logs):
             assert st["TC10.pitch_period"] == FAIL and st["TC10.oop_period"] == FAIL
 
 
+@pytest.mark.slow
 def test_tc10_integration_checks_are_tight(logs):
     """Against the independent integration the checks are tight (1e-9 relative, 1e-7 deg): a
     1e-7 clock error, far inside the theory's 0.2 %, fails the integration period checks; a
@@ -288,6 +291,7 @@ def test_pitch_scaling_helper_is_faithful(logs):
 
 
 # ------------------------------------------------------------------- suite integration
+@pytest.mark.slow
 def test_suite_reports_the_checks_and_fails_on_a_failing_check(tmp_path, capsys, monkeypatch):
     import json
     import xml.etree.ElementTree as ET
@@ -325,6 +329,7 @@ def test_suite_reports_the_checks_and_fails_on_a_failing_check(tmp_path, capsys,
     assert len(ET.parse(bad / "junit.xml").getroot().findall(".//failure")) == 2
 
 
+@pytest.mark.slow
 def test_suite_html_has_the_tc10_table_and_plot(tmp_path, capsys):
     from dyncomp.suite import suite_main
 

@@ -6,9 +6,13 @@ from __future__ import annotations
 import csv
 
 import numpy as np
+import pytest
 from scipy.integrate import solve_ivp
 
 from dyncomp.analytic.kepler import KeplerOrbit, osculating_elements, propagate
+
+# tier 2: against an independent reference
+pytestmark = pytest.mark.tier2
 
 MU_GGM05C = 3.986004415e14
 TYPICAL = ([-4292653.41, 955168.47, 5139356.57], [109.649663, -7527.726490, 1484.521489])

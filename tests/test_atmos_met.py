@@ -18,6 +18,9 @@ from scipy.integrate import quad
 
 from dyncomp import _core
 
+# tier 2: against an independent reference
+pytestmark = pytest.mark.tier2
+
 # JEOD verification runs: UTC 2000-01-01 01:31:48.0, F10.7 = F10.7avg = 230, Ap = 20.3.
 TJT_VERIF = 11544.0 + (1 * 3600 + 31 * 60 + 48.0) / 86400.0
 TABLES = ["met_t01_gram", "met_t01_jac", "met_t02_gram", "met_t02_jac"]

@@ -224,6 +224,7 @@ def _cw_norm(dv_j2000: np.ndarray, r0: np.ndarray, v0: np.ndarray, mu: float, t:
     return np.sqrt(x**2 + y**2 + z**2)
 
 
+@pytest.mark.slow
 def test_velocity_dispersion_sensitivity_vs_vis_viva_and_cw(tmp_path: Path) -> None:
     """RUN_2 (point-mass Earth), sigma_v = 1 mm/s per J2000 component, 64 samples:
     - each sample's semi-major-axis difference equals vis-viva's a(r0, v0 + dv) - a(r0, v0);
@@ -452,6 +453,7 @@ def test_cli_runs_and_writes_summary(tmp_path: Path, capsys) -> None:
     assert "[campaign]" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_ctrl_c_keeps_finished_jobs_and_resumes(tmp_path: Path) -> None:
     """SIGINT (Ctrl-C) to a serial campaign: exit 1 with the 'interrupted' message, the
     finished jobs kept; the next run computes only the rest."""

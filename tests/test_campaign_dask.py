@@ -21,6 +21,9 @@ from distributed import Client
 
 from dyncomp.campaign import Store, execute, load_spec, local_cluster, make_plan
 
+# tier 3: every test starts a Dask cluster and runs a campaign
+pytestmark = pytest.mark.slow
+
 SPEC = textwrap.dedent(
     """
     [campaign]

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from dyncomp.cli import main
 from dyncomp.logio import read_log, write_log
 
@@ -77,6 +79,7 @@ def test_model_missing_scenario_is_refused_with_its_name(tmp_path, monkeypatch, 
     assert "runnable" in rows["RUN_2"] and "models missing" not in rows["RUN_2"]
 
 
+@pytest.mark.slow
 def test_suite_runs_tc1_tc2_and_writes_reports(tmp_path, capsys):
     code = main(["suite", "--out", str(tmp_path), "--scenarios", "RUN_1", "RUN_2"])
     out = capsys.readouterr().out
@@ -86,6 +89,7 @@ def test_suite_runs_tc1_tc2_and_writes_reports(tmp_path, capsys):
         assert (tmp_path / name).stat().st_size > 0
 
 
+@pytest.mark.slow
 def test_suite_names_the_missing_data_file_and_runs_the_rest(tmp_path, monkeypatch, capsys):
     """Without the gravity field a scenario is not run, the reason names the file and where to
     put it, the other scenarios still run and pass, and the suite says it is incomplete."""
@@ -108,6 +112,7 @@ def test_suite_names_the_missing_data_file_and_runs_the_rest(tmp_path, monkeypat
     assert all(o["status"] == "PASS" for o in summary["overview"])
 
 
+@pytest.mark.slow
 def test_suite_against_jeod_rows(tmp_path, data, capsys):
     """With --jeod-dir the reference federates are compared with JEOD's state rows (all rows)
     and with JEOD's state + Earth-RNP rows (the common rows): there RUN_3B's planet-fixed
@@ -157,6 +162,7 @@ def test_suite_against_jeod_rows(tmp_path, data, capsys):
     assert {(c["scenario"], c in merged) for c in inc} == {("RUN_3B", False)}
 
 
+@pytest.mark.slow
 def test_suite_merges_jeod_aero_rows_of_run_6b(tmp_path, data, capsys):
     """RUN_6B: JEOD's density (aero file) is compared on the rows common to the state, RNP and
     aero files; the density must agree to the paper's density tolerance (TC5, 1e-13 kg/m^3)
@@ -205,6 +211,7 @@ def test_suite_refuses_a_wrong_jeod_dir(tmp_path, capsys):
     assert not (tmp_path / "o1").exists() and not (tmp_path / "o2").exists()
 
 
+@pytest.mark.slow
 def test_suite_says_which_scenarios_had_no_jeod_rows(tmp_path, data, capsys):
     """A valid --jeod-dir without rows of a requested scenario: the suite runs it, compares it
     with nothing from JEOD and says so."""

@@ -256,6 +256,7 @@ def _hit(case: str) -> tuple[bool, bool, str]:
     return kind_ok, kind_ok and est_ok, f"{case:<28} want {kind} {want!r}; got {got}"
 
 
+@pytest.mark.slow
 def test_corpus_hit_rate() -> None:
     assert len(CORPUS) >= 20
     rows = [_hit(c) for c in CORPUS]

@@ -21,6 +21,9 @@ import pytest
 
 import dyncomp._core as core
 
+# tier 2: against an independent reference
+pytestmark = pytest.mark.tier2
+
 # Deprecated module of jplephem that reads the de405 .npy layout: importing it may warn.
 with warnings.catch_warnings():
     warnings.simplefilter("ignore")

@@ -9,8 +9,12 @@ from __future__ import annotations
 
 import erfa
 import numpy as np
+import pytest
 
 from dyncomp import _core
+
+# tier 2: against an independent reference
+pytestmark = pytest.mark.tier2
 
 TOL = 1e-12
 RNG = np.random.default_rng(20071120)

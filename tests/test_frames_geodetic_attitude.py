@@ -10,6 +10,9 @@ import pytest
 
 from dyncomp import _core
 
+# tier 2: against an independent reference
+pytestmark = pytest.mark.tier2
+
 A, FINV = 6378137.0, 298.257223563
 mp.mp.dps = 40
 _F = 1 / mp.mpf(FINV)

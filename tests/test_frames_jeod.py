@@ -16,6 +16,9 @@ import pytest
 
 from dyncomp import _core
 
+# tier 2: against an independent reference
+pytestmark = pytest.mark.tier2
+
 DEG = math.pi / 180.0
 TYPICAL_R = [-4292653.41, 955168.47, 5139356.57]
 TYPICAL_V = [109.649663, -7527.726490, 1484.521489]

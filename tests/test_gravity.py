@@ -17,6 +17,9 @@ import pytest
 
 from dyncomp import _core
 
+# tier 2: against an independent reference
+pytestmark = pytest.mark.tier2
+
 SPEC_DIR = Path(__file__).resolve().parent / "data" / "spec"
 
 mp.mp.dps = 30

@@ -12,8 +12,12 @@ from __future__ import annotations
 import csv
 
 import numpy as np
+import pytest
 
 from dyncomp import _core
+
+# tier 2: against an independent reference
+pytestmark = pytest.mark.tier2
 
 JD_TT0 = 2454424.500742870  # SCENARIOS.md sec. 2: TT Julian date at t = 0
 MU_SUN = 1.32712440e20  # SCENARIOS.md sec. 4

@@ -25,6 +25,9 @@ from dyncomp.compare import compare_logs
 from dyncomp.federates import run_federate
 from dyncomp.importers.jeod import import_jeod_csv, merge_logs
 
+# tier 2: against an independent reference
+pytestmark = pytest.mark.tier2
+
 MODES = ("reference-parity", "reference")
 #: catalogue scenario -> JEOD file stem (RUN_6C's rows are the 48-s-burn validation variant)
 JEOD_STEM = {

@@ -123,6 +123,7 @@ def test_imports_run_before_the_simulations_and_a_stale_plan_is_refused(tmp_path
     assert {f.exit_code for f in ex.failures} == {2}
 
 
+@pytest.mark.slow
 def test_peer_logs_folder_compares_with_an_earlier_suite(tmp_path: Path, capsys):
     """--peer-logs DIR: a folder of interchange logs is one more peer source. Against the logs
     of an earlier suite of the same version every difference is exactly zero; a folder that does

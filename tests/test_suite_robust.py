@@ -12,6 +12,8 @@ import shutil
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import pytest
+
 from dyncomp.cli import main
 from dyncomp.importers import import_jeod_csv
 from dyncomp.logio import write_log
@@ -80,6 +82,7 @@ def test_d6_an_overflowing_difference_is_a_fail(tmp_path: Path, data: Path, caps
     assert "<td>inf m</td>" in out["html"].read_text()
 
 
+@pytest.mark.slow
 def test_d5_a_huge_jeod_value_is_refused_and_the_suite_reports_the_rest(
     tmp_path: Path, data: Path, capsys
 ):
@@ -104,6 +107,7 @@ def test_d5_a_huge_jeod_value_is_refused_and_the_suite_reports_the_rest(
     assert junit.findall("testsuite")
 
 
+@pytest.mark.slow
 def test_a_refused_jeod_file_is_a_marked_part_and_the_rest_is_reported(
     tmp_path: Path, data: Path, capsys
 ):
@@ -139,6 +143,7 @@ def test_a_refused_jeod_file_is_a_marked_part_and_the_rest_is_reported(
     assert "<h2 id='failed-parts'>Failed parts</h2>" in page and "RUN_9A jeod" in page
 
 
+@pytest.mark.slow
 def test_the_default_suite_compares_with_the_jeod_rows_of_the_package(tmp_path: Path, capsys):
     """With no option the suite compares with the JEOD rows that ship with dyncomp and shows
     the JEOD pairs beside the others; --no-jeod turns that off."""
