@@ -147,8 +147,15 @@ def _cmd_data(args: argparse.Namespace) -> int:
 def _cmd_suite(args: argparse.Namespace) -> int:
     from dyncomp.suite import suite_main
 
+    federates = None if args.federates is None else args.federates.split(",")
     return suite_main(
-        args.out, args.scenarios, args.jeod_dir, jeod=not args.no_jeod, peer_logs=args.peer_logs
+        args.out,
+        args.scenarios,
+        args.jeod_dir,
+        jeod=not args.no_jeod,
+        peer_logs=args.peer_logs,
+        federates=federates,
+        allow_substitutes=args.allow_substitutes,
     )
 
 
@@ -261,7 +268,26 @@ def build_parser() -> argparse.ArgumentParser:
         help="also compare against the logs of this folder (<scenario>.<federate>.parquet or "
         ".csv, e.g. another team's imported runs or an earlier suite's logs/); repeatable",
     )
+    s.add_argument(
+        "--federates",
+        metavar="LIST",
+        help="comma-separated log sources, every pair compared (the federate matrix): "
+        "reference, reference-parity, analytic, jeod, orekit, basilisk, gmat (default: "
+        "reference, reference-parity, analytic where valid and JEOD's rows, the default pairs)",
+    )
+    s.add_argument(
+        "--allow-substitutes",
+        action="store_true",
+        help="let a peer tool substitute a model it lacks (recorded in its log, shown on the "
+        "verdicts); by default such a scenario is refused",
+    )
     s.set_defaults(func=_cmd_suite)
+
+    s = sub.add_parser(
+        "matrix", help="compare every pair of a submissions folder (one subfolder per federate)"
+    )
+    s.add_argument("rest", nargs=argparse.REMAINDER)
+    s.set_defaults(func=None, delegate="matrix")
 
     from dyncomp.campaign.cli import add_parser as add_campaign
 
@@ -282,6 +308,10 @@ def main(argv: list[str] | None = None) -> int:
         from dyncomp.compare.cli import main_compare
 
         return main_compare(argv[1:])
+    if argv and argv[0] == "matrix":
+        from dyncomp.matrix import matrix_main
+
+        return matrix_main(argv[1:])
     if argv and argv[0] == "import":
         from dyncomp.importers.cli import main_import
 

@@ -281,6 +281,10 @@ class Comparison:
     findings: list[Finding]
     notes: list[str] = field(default_factory=list)
     peer: bool = False
+    #: "likely causes" of a FAIL (:func:`dyncomp.diagnose.likely_causes`; None: not computed)
+    causes: list[dict[str, Any]] | None = None
+    #: why the likely causes could not be computed ("" when they were, or were not asked for)
+    causes_error: str = ""
 
     @property
     def results(self) -> list[Finding]:
@@ -347,6 +351,8 @@ class Comparison:
             "alignment": jsonable(self.alignment),
             "notes": list(self.notes),
             "criteria": [r.to_dict(with_series) for r in self.findings],
+            "likely_causes": None if self.causes is None else jsonable(self.causes),
+            "likely_causes_error": self.causes_error,
         }
 
     @classmethod
@@ -361,6 +367,8 @@ class Comparison:
             findings=[Finding.from_dict(c) for c in d.get("criteria", [])],
             notes=list(d.get("notes", [])),
             peer=bool(d.get("peer", False)),
+            causes=d.get("likely_causes"),
+            causes_error=d.get("likely_causes_error", ""),
         )
 
 
@@ -442,6 +450,9 @@ class ResultSet:
     failures: list[Failure] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     title: str = "dyncomp report"
+    #: (scenario, federate, reason) of the cells a federate did not run: a tool that cannot
+    #: model the scenario (refused, with the reason) or is not installed (how to install it)
+    refused: list[tuple[str, str, str]] = field(default_factory=list)
 
     @classmethod
     def of(cls, results: ResultSet | Comparison | Iterable[Comparison], **kw: Any) -> ResultSet:
@@ -540,6 +551,9 @@ class ResultSet:
         doc["not_run"] = [{"scenario": s, "reason": why} for s, why in self.not_run]
         doc["failures"] = [f.to_dict() for f in self.failures]
         doc["notes"] = list(self.notes)
+        doc["refused"] = [
+            {"scenario": s, "federate": f, "reason": why} for s, f, why in self.refused
+        ]
         return doc
 
     def to_json(self, with_series: bool = True) -> str:
@@ -564,6 +578,7 @@ class ResultSet:
             failures=[Failure.from_dict(f) for f in doc.get("failures", [])],
             notes=list(doc.get("notes", [])),
             title=doc.get("title", "dyncomp report"),
+            refused=[(d["scenario"], d["federate"], d["reason"]) for d in doc.get("refused", [])],
         )
 
     @classmethod

@@ -162,6 +162,8 @@ class SuitePlan:
     not_run: list[tuple[str, str]] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     dyncomp_version: str = __version__
+    #: (scenario, source, why) of the scenarios a peer tool does not run
+    refused: list[tuple[str, str, str]] = field(default_factory=list)
 
     @property
     def scenarios(self) -> list[str]:
@@ -181,6 +183,7 @@ class SuitePlan:
             "checks": [asdict(c) for c in self.checks],
             "not_run": [{"scenario": s, "reason": r} for s, r in self.not_run],
             "notes": list(self.notes),
+            "refused": [{"scenario": s, "federate": f, "reason": r} for s, f, r in self.refused],
         }
 
     def to_json(self) -> str:
@@ -201,6 +204,7 @@ class SuitePlan:
             not_run=[(n["scenario"], n["reason"]) for n in d.get("not_run", [])],
             notes=list(d.get("notes", [])),
             dyncomp_version=d.get("dyncomp_version", ""),
+            refused=[(r["scenario"], r["federate"], r["reason"]) for r in d.get("refused", [])],
         )
 
     @classmethod
@@ -450,6 +454,80 @@ class LogFolder(LogSource):
         return read_log(path)
 
 
+#: the peer tools the suite runs as federates: name -> (module, adapter class)
+PEER_TOOLS = {
+    "orekit": ("dyncomp.peers.orekit", "OrekitAdapter"),
+    "basilisk": ("dyncomp.peers.basilisk", "BasiliskAdapter"),
+    "gmat": ("dyncomp.peers.gmat", "GmatAdapter"),
+}
+
+
+class PeerSource(LogSource):
+    """Another team's simulator run as a federate through its adapter
+    (:mod:`dyncomp.peers`): each scenario the adapter accepts is run, in the tool's own
+    process; a scenario the tool cannot model is refused with the adapter's reason, and a tool
+    that is not installed is unavailable with the install instruction (both are cells of the
+    matrix that say why). ``allow_substitutes``: the adapter may substitute a model it lacks
+    (recorded in the log's metadata and shown on the verdicts)."""
+
+    peer = True
+
+    def __init__(self, tool: str, allow_substitutes: bool = False) -> None:
+        if tool not in PEER_TOOLS:
+            raise DyncompInputError(
+                f"unknown peer tool {tool!r}; choose one of {', '.join(PEER_TOOLS)}"
+            )
+        self.name = self.tool = tool
+        self.allow_substitutes = bool(allow_substitutes)
+        self._adapter = None
+        self._unavailable: str | None = None
+
+    def describe(self) -> dict[str, Any]:
+        return {
+            "name": self.name,
+            "type": "peer",
+            "tool": self.tool,
+            "allow_substitutes": self.allow_substitutes,
+        }
+
+    def adapter(self):
+        if self._adapter is None:
+            import importlib
+
+            mod, cls = PEER_TOOLS[self.tool]
+            self._adapter = getattr(importlib.import_module(mod), cls)()
+        return self._adapter
+
+    def refusal(self, scenario: Scenario) -> str | None:
+        """Why the tool does not run ``scenario`` (refused: the adapter's reason;
+        unavailable: how to install it), None when it does."""
+        from dyncomp.peers.base import PeerUnavailable, ScenarioRefused
+
+        if self._unavailable is not None:
+            return self._unavailable
+        try:
+            self.adapter().configure(scenario, self.allow_substitutes)
+        except ScenarioRefused as exc:
+            return f"refused: {exc}"
+        except PeerUnavailable as exc:
+            self._unavailable = f"unavailable: {exc}"
+            return self._unavailable
+        return None
+
+    def jobs(self, scenario: Scenario) -> tuple[list[LogJob], list[str]]:
+        if self.refusal(scenario) is not None:
+            return [], []
+        version = self.adapter().tool_version()
+        return [LogJob.make(self.name, "run", scenario, self.tool, version)], []
+
+    def produce(self, job: LogJob, scenario: Scenario) -> FederateLog:
+        adapter = self.adapter()
+        config = adapter.configure(scenario, self.allow_substitutes)
+        log = adapter.run(config, scenario)
+        log.meta["federate"] = job.federate
+        return log
+
+
 def source_from_dict(d: dict[str, Any]) -> LogSource:
     """Rebuild a log source from :meth:`LogSource.describe`."""
     kind = d.get("type")
@@ -459,6 +537,8 @@ def source_from_dict(d: dict[str, Any]) -> LogSource:
         return JeodLogFolder(d["folder"], name=d["name"])
     if kind == "log-folder":
         return LogFolder(d["folder"], name=d["name"])
+    if kind == "peer":
+        return PeerSource(d["tool"], bool(d.get("allow_substitutes", False)))
     raise DyncompInputError(f"unknown log source type {kind!r} in the plan")
 
 
@@ -479,14 +559,47 @@ def default_sources(
     return out
 
 
+#: what ``--federates`` may name: dyncomp's federates, JEOD's rows, the peer tools
+SUITE_FEDERATES = ("reference", "reference-parity", "analytic", "jeod", *PEER_TOOLS)
+
+
+def federate_sources(
+    federates: Sequence[str],
+    jeod_dir: str | Path | None = None,
+    peer_logs: Sequence[str | Path] = (),
+    allow_substitutes: bool = False,
+) -> list[LogSource]:
+    """The log sources of ``--federates`` (in the order given; ``jeod``: JEOD's rows from
+    ``jeod_dir`` or those that ship with dyncomp), and a :class:`LogFolder` per ``peer_logs``."""
+    out: list[LogSource] = []
+    for name in dict.fromkeys(f.strip() for f in federates if f.strip()):
+        if name in FEDERATES:
+            out.append(FederateSource(name))
+        elif name == "jeod":
+            out.append(JeodLogFolder(jeod_dir))
+        elif name in PEER_TOOLS:
+            out.append(PeerSource(name, allow_substitutes))
+        else:
+            raise DyncompInputError(
+                f"--federates: unknown federate {name!r}; choose from {', '.join(SUITE_FEDERATES)}"
+            )
+    if not out:
+        raise DyncompInputError("--federates: no federate named")
+    return out + [LogFolder(f) for f in peer_logs]
+
+
 # ------------------------------------------------------------------------------ stage 1: plan
 def make_plan(
-    scenario_ids: Iterable[str] | None = None, sources: Sequence[LogSource] | None = None
+    scenario_ids: Iterable[str] | None = None,
+    sources: Sequence[LogSource] | None = None,
+    all_pairs: bool = False,
 ) -> SuitePlan:
     """The suite's plan. Every input is checked here, before anything runs: an unknown
     scenario id or a bad source (e.g. a JEOD folder that does not exist) raises
     :class:`DyncompInputError`. A scenario whose models or data files are missing is put in
-    ``not_run`` with the reason."""
+    ``not_run`` with the reason; a scenario a peer tool refuses (or a tool not installed) in
+    ``refused`` with the tool's reason. ``all_pairs``: every pair of the scenario's logs is
+    compared (the N-federate matrix), not only the default pairs of the module docstring."""
     sources = list(default_sources() if sources is None else sources)
     names = [s.name for s in sources]
     if len(set(names)) != len(names):
@@ -507,11 +620,22 @@ def make_plan(
         own: list[LogJob] = []
         peers: list[LogJob] = []
         for src in sources:
+            why = src.refusal(scenario) if isinstance(src, PeerSource) else None
+            if why is not None:
+                plan.refused.append((scenario.id, src.name, why))
+                continue
             jobs, notes = src.jobs(scenario)
             (peers if src.peer else own).extend(jobs)
             plan.notes.extend(notes)
         plan.logs += own + peers
-        if own:
+        if all_pairs:
+            every = own + peers
+            plan.comparisons += [
+                CompareJob(scenario.id, a.key, b.key, peer=b in peers or a in peers)
+                for i, a in enumerate(every)
+                for b in every[i + 1 :]
+            ]
+        elif own:
             plan.comparisons += [CompareJob(scenario.id, own[0].key, j.key) for j in own[1:]]
         refs = [j for j in own if j.federate in CHECK_FEDERATES]
         plan.comparisons += [
@@ -588,6 +712,7 @@ def evaluate(plan: SuitePlan, ex: Execution, title: str = "dyncomp suite") -> Re
     """Compare the plan's pairs and run its analytic checks on the logs produced."""
     from dyncomp.analytic.checks import run_checks
     from dyncomp.compare import compare_logs
+    from dyncomp.report.details import attach_causes
 
     rs = ResultSet(
         checks=[],
@@ -595,6 +720,7 @@ def evaluate(plan: SuitePlan, ex: Execution, title: str = "dyncomp suite") -> Re
         failures=list(ex.failures),
         notes=list(plan.notes),
         title=title,
+        refused=list(plan.refused),
     )
     for cj in plan.comparisons:
         a, b = ex.logs.get(cj.a), ex.logs.get(cj.b)
@@ -611,6 +737,7 @@ def evaluate(plan: SuitePlan, ex: Execution, title: str = "dyncomp suite") -> Re
             )
             continue
         res.peer = cj.peer
+        attach_causes(res, a, b)  # only on a FAIL; never raises
         rs.comparisons.append(res)
     assert rs.checks is not None
     for chk in plan.checks:
@@ -655,10 +782,18 @@ def run_suite(
     stream: TextIO | None = None,
     jeod: bool = True,
     peer_logs: Sequence[str | Path] = (),
+    federates: Sequence[str] | None = None,
+    allow_substitutes: bool = False,
 ) -> ResultSet:
     """plan -> execute -> report; the plan (``plan.json``) and the reports in ``out_dir``.
-    Raises :class:`DyncompInputError` (before anything runs) on a bad input."""
-    plan = make_plan(scenario_ids, default_sources(jeod_dir, jeod, peer_logs))
+    ``federates`` (``--federates``): these log sources, every pair compared (the matrix);
+    None: the default sources and pairs. Raises :class:`DyncompInputError` (before anything
+    runs) on a bad input."""
+    if federates is None:
+        plan = make_plan(scenario_ids, default_sources(jeod_dir, jeod, peer_logs))
+    else:
+        srcs = federate_sources(federates, jeod_dir, peer_logs, allow_substitutes)
+        plan = make_plan(scenario_ids, srcs, all_pairs=True)
     prepare_out_dir(out_dir)
     atomic_write_text(out_dir / "plan.json", plan.to_json())
     ex = execute(plan, out_dir, stream)
@@ -673,11 +808,21 @@ def suite_main(
     jeod_dir: str | None,
     jeod: bool = True,
     peer_logs: Sequence[str] = (),
+    federates: Sequence[str] | None = None,
+    allow_substitutes: bool = False,
 ) -> int:
     from dyncomp.report import render_terminal
 
     try:
-        rs = run_suite(Path(out_dir), scenarios or None, jeod_dir, jeod=jeod, peer_logs=peer_logs)
+        rs = run_suite(
+            Path(out_dir),
+            scenarios or None,
+            jeod_dir,
+            jeod=jeod,
+            peer_logs=peer_logs,
+            federates=federates,
+            allow_substitutes=allow_substitutes,
+        )
     except DyncompInputError as exc:
         print(f"dyncomp suite: {exc}", file=sys.stderr)
         return 2
@@ -692,6 +837,8 @@ def suite_main(
     )
     if rs.not_run:
         print(f"{len(rs.not_run)} scenarios not run (see NOT RUN above)")
+    if rs.refused:
+        print(f"{len(rs.refused)} scenario x federate cells not run by their tool (see the matrix)")
     if rs.failures:
         print(f"{len(rs.failures)} parts failed (see FAILED PART above); the reports mark them")
     if rs.checks:

@@ -1,4 +1,8 @@
-"""``dyncomp compare A B [--criteria AUTO|TC2|...] [--json F] [--junit F] [--html F]``.
+"""``dyncomp compare A B [C ...] [--criteria AUTO|TC2|...] [--json F] [--junit F] [--html F]``.
+
+Two logs: A against B. Three or more: every pair (i < j, in the order given) of the logs of
+each scenario, and the federate x federate matrix in every report (:mod:`dyncomp.matrix`).
+Every FAIL carries its likely causes (:func:`dyncomp.diagnose.likely_causes`).
 
 Exit status: 0 every pass criterion passed; 1 a criterion failed or could not be evaluated
 (INCOMPLETE); 2 bad input or usage (the message names the file, row and column).
@@ -10,16 +14,19 @@ import argparse
 import sys
 
 from dyncomp import DyncompInputError
-from dyncomp.compare.engine import compare_logs
 from dyncomp.logio import read_log
+from dyncomp.results import ResultSet
 
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
-        prog="dyncomp compare", description="Compare two federate logs against the criteria."
+        prog="dyncomp compare",
+        description="Compare federate logs against the criteria: two logs, or every pair of "
+        "three or more (with the federate x federate matrix).",
     )
     p.add_argument("a", metavar="A", help="log A (.parquet or .csv)")
     p.add_argument("b", metavar="B", help="log B (.parquet or .csv)")
+    p.add_argument("more", metavar="C", nargs="*", help="more logs: every pair is compared")
     p.add_argument("--criteria", default="AUTO", help="AUTO (by scenario), TC1..TC10, FULL")
     p.add_argument("--json", metavar="F", help="write the result as JSON")
     p.add_argument("--junit", metavar="F", help="write a JUnit XML report")
@@ -27,29 +34,13 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
-def main_compare(argv: list[str]) -> int:
-    try:
-        args = _parser().parse_args(argv)
-    except SystemExit as e:
-        return 0 if e.code == 0 else 2
-    from dyncomp.report import format_table, write_html, write_json, write_junit
+def report_all(rs: ResultSet, args: argparse.Namespace, prog: str, text: str | None = None) -> int:
+    """The terminal report (``text``, or the whole :func:`render_terminal`), then the files
+    asked for (--json, --junit, --html); the exit code of the result set (2 when a report
+    cannot be written)."""
+    from dyncomp.report import render_terminal, write_html, write_json, write_junit
 
-    try:
-        a = read_log(args.a)
-        b = read_log(args.b)
-        result = compare_logs(a, b, args.criteria)
-    except DyncompInputError as e:
-        print(f"dyncomp compare: error: {e}", file=sys.stderr)
-        return 2
-    except OSError as e:
-        from dyncomp.cli import os_error_line
-
-        print(f"dyncomp compare: error: {os_error_line(e)}", file=sys.stderr)
-        return 2
-    from dyncomp.results import ResultSet
-
-    rs = ResultSet([result], title=f"dyncomp compare {result.scenario}")
-    print(format_table(rs))
+    print(render_terminal(rs) if text is None else text)
     try:
         if args.json:
             write_json(rs, args.json)
@@ -60,9 +51,44 @@ def main_compare(argv: list[str]) -> int:
     except OSError as e:
         from dyncomp.cli import os_error_line
 
-        print(f"dyncomp compare: error writing report: {os_error_line(e)}", file=sys.stderr)
+        print(f"{prog}: error writing report: {os_error_line(e)}", file=sys.stderr)
         return 2
     return rs.exit_code()
+
+
+def main_compare(argv: list[str]) -> int:
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as e:
+        return 0 if e.code == 0 else 2
+    from dyncomp.matrix import compare_all, compare_pair
+
+    paths = [args.a, args.b, *args.more]
+    try:
+        logs = [read_log(p) for p in paths]
+        if len(logs) == 2:
+            comps, notes = [compare_pair(logs[0], logs[1], args.criteria)], []
+        else:
+            comps, notes = compare_all(logs, criteria=args.criteria)
+    except DyncompInputError as e:
+        print(f"dyncomp compare: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        from dyncomp.cli import os_error_line
+
+        print(f"dyncomp compare: error: {os_error_line(e)}", file=sys.stderr)
+        return 2
+    if len(comps) == 1:
+        title = f"dyncomp compare {comps[0].scenario}"
+    else:
+        title = f"dyncomp compare: {len(logs)} logs, {len(comps)} pairs"
+    rs = ResultSet(comps, notes=notes, title=title)
+    if len(logs) == 2:
+        # as before the matrix: the comparison's table, no overview
+        from dyncomp.report import format_table
+
+        return report_all(rs, args, "dyncomp compare", format_table(rs))
+    return report_all(rs, args, "dyncomp compare")
 
 
 if __name__ == "__main__":  # pragma: no cover

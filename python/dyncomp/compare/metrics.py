@@ -152,6 +152,16 @@ def rnp_elements(ca, cb, ma, mb):
         k = np.unravel_index(int(np.nanargmax(d)), d.shape)
         det[f"max_{stem}"] = float(d[k])
         det[f"max_{stem}_element"] = f"{stem}_{k[1] // 3}{k[1] % 3}"
+        t_max = float(ca["t_s"][k[0]]) if "t_s" in ca else None
+        det[f"max_{stem}_t_s"] = t_max
+        det.setdefault("by_matrix", []).append(
+            {
+                "matrix": stem,
+                "max": float(d[k]),
+                "element": det[f"max_{stem}_element"],
+                "t_s": t_max,
+            }
+        )
         used.append(stem)
     if not series:
         raise NotComparable("column missing: no P, N, R or T_j2000_to_ecef matrix in both A and B")

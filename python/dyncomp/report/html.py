@@ -17,22 +17,27 @@ from pathlib import Path
 import numpy as np
 
 from dyncomp.logio import atomic_write_text
+from dyncomp.report.details import cause_lines, rnp_text
 from dyncomp.report.terminal import (
     CHECK_HEAD,
     TABLE_HEAD,
     check_row,
     criterion_row,
     g,
+    has_matrix,
     pair_cell,
 )
-from dyncomp.results import Comparison, Finding, ResultSet, Verdict, format_number
+from dyncomp.results import Comparison, Finding, ResultSet, Verdict, federate_of, format_number
 
 e = html.escape
 
 _CSS = """body{font-family:sans-serif;margin:1.5em}table{border-collapse:collapse;margin:.5em 0}
 td,th{border:1px solid #bbb;padding:2px 8px;font-size:90%;text-align:left}
 .PASS{background:#d8f5d8}.FAIL{background:#f8d0d0}.NOT_COMPARABLE,.INCOMPLETE{background:#f8ecc0}
-.INFO{background:#eef}"""
+.INFO{background:#eef}
+table.heat td{text-align:center;min-width:7em}table.heat td a{color:#000;text-decoration:none}
+table.heat td.diag{background:#eee}.causes{background:#fff4e0;border-left:4px solid #e80;
+padding:.3em .8em}"""
 
 
 def _floats(v) -> np.ndarray:
@@ -312,14 +317,124 @@ def _problems_html(rs: ResultSet) -> list[str]:
     return out
 
 
+def _heat_colour(cell: dict) -> str:
+    """A cell's colour from its margin (tolerance / difference): red below 1 (a FAIL),
+    orange to green from 1 to 1e6 on a log scale; grey when there is no margin."""
+    m = cell.get("margin")
+    if cell.get("verdict") == "NOT_COMPARABLE":
+        return "#f8ecc0"
+    if not isinstance(m, (int, float)):
+        m = math.inf if m == "inf" else None
+    if m is None or (isinstance(m, float) and math.isnan(m)):
+        return "#e4e4f4"
+    if m < 1:
+        return "#f08080"
+    x = min(math.log10(m), 6.0) / 6.0 if math.isfinite(m) else 1.0
+    # orange (255, 190, 90) at margin 1 to green (120, 210, 120) at 1e6 and beyond
+    r, g_, b = (round(255 + (120 - 255) * x), round(190 + (210 - 190) * x), round(90 + 30 * x))
+    return f"#{r:02x}{g_:02x}{b:02x}"
+
+
+def _matrix_html(rs: ResultSet) -> list[str]:
+    """Per scenario and criterion a heat map: the federates x federates table of the maximum
+    difference and the margin, each cell a link to the pair's section (its plots)."""
+    from dyncomp.matrix import matrix_doc
+
+    doc = matrix_doc(rs)["scenarios"]
+    out = [
+        "<h2 id='matrix'>Federate matrix</h2><p>Per scenario and criterion, every pair of "
+        "federates: the maximum difference and the margin (tolerance / difference; red: "
+        "below 1, a FAIL; orange to green: margin 1 to 10<sup>6</sup>). A cell links to the "
+        "pair's section with its plots.</p>"
+    ]
+    for sc, m in doc.items():
+        feds = m["federates"]
+        out.append(f"<h3 id='matrix-{e(sc)}'>{e(sc)}</h3>")
+        if m["refused"]:
+            out.append(
+                "<ul>"
+                + "".join(
+                    f"<li class='NOT_COMPARABLE'><b>{e(f)}</b> did not run {e(sc)}: {e(w)}</li>"
+                    for f, w in m["refused"].items()
+                )
+                + "</ul>"
+            )
+        for cid, ent in m["criteria"].items():
+            tol = "-" if ent["tolerance"] is None else f"{g(ent['tolerance'])} {ent['unit']}"
+            out.append(
+                f"<h4>{e(sc)} {e(cid)} — {e(ent['description'])} [{e(ent['unit'])}], "
+                f"tolerance {e(tol)}{'' if ent['kind'] == 'pass' else ' (informational)'}</h4>"
+                "<table class='heat'><tr><th></th>"
+                + "".join(f"<th>{e(f)}</th>" for f in feds)
+                + "</tr>"
+            )
+            for i, (fed, row) in enumerate(zip(feds, ent["cells"], strict=True)):
+                tds = []
+                for j, c in enumerate(row):
+                    if i == j:
+                        tds.append("<td class='diag'></td>")
+                    elif c is None:
+                        why = m["refused"].get(fed) or m["refused"].get(feds[j]) or "not compared"
+                        short = "not run" if why != "not compared" else "-"
+                        tds.append(f"<td title='{e(why)}'>{e(short)}</td>")
+                    else:
+                        text = (
+                            f"{format_number(c['value'], '.2e')}<br>margin "
+                            f"{format_number(c['margin'], '.2g')}"
+                        )
+                        if c.get("rnp"):
+                            text += (
+                                "<br><small>"
+                                + "<br>".join(
+                                    e(
+                                        f"{d['matrix']} {format_number(d.get('max'), '.1e')} "
+                                        f"{d.get('element')} t={g(d.get('t_s'))}s"
+                                    )
+                                    for d in c["rnp"]
+                                )
+                                + "</small>"
+                            )
+                        tip = f"{c['a']} vs {c['b']}: {c['verdict']}"
+                        tds.append(
+                            f"<td style='background:{_heat_colour(c)}' title='{e(tip)}'>"
+                            f"<a href='#{e(c['anchor'])}'>{text}</a></td>"
+                        )
+                out.append(f"<tr><th>{e(fed)}</th>{''.join(tds)}</tr>")
+            out.append("</table>")
+    return out
+
+
+def _causes_html(r: Comparison) -> list[str]:
+    lines = cause_lines(r)
+    if not lines:
+        return []
+    return [
+        "<div class='causes'><b>Likely causes</b> (dyncomp.diagnose; docs/diagnosis.md)<ol>"
+        + "".join(
+            f"<li>{e(line.split(': ', 1)[1] if ': ' in line else line)}</li>" for line in lines
+        )
+        + "</ol></div>"
+    ]
+
+
 def _comparison_html(sc: str, k: int, r: Comparison) -> list[str]:
+    from dyncomp.matrix import anchor
+
+    aid = anchor(sc, federate_of(r.label_a), federate_of(r.label_b))
     parts = [
-        f"<h3>{e(r.criteria_set)}: {e(r.title)} — {e(r.label_a)} vs {e(r.label_b)}</h3>"
+        f"<h3 id='{e(aid)}'>{e(r.criteria_set)}: {e(r.title)} — {e(r.label_a)} vs "
+        f"{e(r.label_b)}</h3>"
         f"<p>status <b>{r.verdict.value}</b>; alignment {e(str(r.alignment.get('method')))} "
         f"({e(str(r.alignment.get('n_common', 0)))} common rows)</p>"
     ]
     parts += [f"<p>note: {e(n)}</p>" for n in r.notes]
     parts += _table(TABLE_HEAD, [(c.verdict.value, criterion_row(c)) for c in r.findings])
+    parts += [
+        f"<p>{e(c.id)} by matrix (max, element, time of max): {e(rnp_text(c))}</p>"
+        for c in r.findings
+        if rnp_text(c)
+    ]
+    parts += _causes_html(r)
     for c in r.findings:
         if c.times_s.size == 0:
             continue
@@ -364,6 +479,8 @@ def write_html(
     )
     if len(rs.comparisons) > 1:
         parts += _pairs_html(rs)
+    if has_matrix(rs):
+        parts += _matrix_html(rs)
     parts += _problems_html(rs)
     if rs.notes:
         parts.append("<h2>Notes</h2><ul>" + "".join(f"<li>{e(n)}</li>" for n in rs.notes) + "</ul>")

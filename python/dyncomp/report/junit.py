@@ -10,8 +10,9 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from dyncomp.logio import atomic_write_bytes
+from dyncomp.report.details import cause_lines, rnp_text
 from dyncomp.report.terminal import g
-from dyncomp.results import Comparison, ResultSet, Verdict, format_number
+from dyncomp.results import Comparison, ResultSet, Verdict, federate_of, format_number
 
 #: characters XML 1.0 cannot hold (a reason may quote a file's bytes)
 _NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
@@ -57,16 +58,22 @@ def _comparison(root: ET.Element, r: Comparison) -> None:
         errors=errs,
         skipped=skips - errs,
     )
+    pair = f"{federate_of(r.label_a)} vs {federate_of(r.label_b)}"
+    causes = "\n".join(cause_lines(r))
     for c in r.findings:
-        tc = _case(suite, f"{r.scenario}.{r.criteria_set}", c.id)
+        tc = _case(suite, f"{r.scenario}.{r.criteria_set}.{pair}", c.id)
         msg = (
             f"max {format_number(c.value)} {c.unit} at t = {g(c.t_of_max_s)} s; tolerance "
             f"{g(c.tolerance)} {c.unit}; margin {format_number(c.margin)}"
         )
+        if rnp_text(c):
+            msg += f"; by matrix: {rnp_text(c)}"
         if c.reason and c.verdict != Verdict.NOT_COMPARABLE:
             msg += f"; {c.reason}"
         if c.verdict == Verdict.FAIL:
             _failure(tc, c.description, msg)
+            if causes:
+                tc[-1].text = (tc[-1].text or "") + "\n" + x(causes)
         elif c.verdict == Verdict.NOT_COMPARABLE and c.binding:
             ET.SubElement(
                 tc, "error", message=x(f"not comparable: {c.reason}"), type="NC"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from dyncomp.report.details import cause_lines, rnp_text
 from dyncomp.results import (
     Comparison,
     Finding,
@@ -98,7 +99,9 @@ def format_comparison(r: Comparison) -> list[str]:
     )
     out += [f"   note: {n}" for n in r.notes]
     out += _table(TABLE_HEAD, [criterion_row(f) for f in r.findings])
+    out += [f"   {f.id} by matrix: {rnp_text(f)}" for f in r.findings if rnp_text(f)]
     out.append("   " + r.summary_line())
+    out += [f"   {line}" for line in cause_lines(r)]
     return out
 
 
@@ -147,6 +150,55 @@ def format_pairs(rs: ResultSet) -> str:
     return "\n".join(["== pairs (verdict, smallest margin)", *_table(["scenario", *cols], body)])
 
 
+def matrix_cell(cell: dict | None) -> str:
+    """A matrix cell: the maximum difference and the margin ("-": not compared)."""
+    if cell is None:
+        return "-"
+    v = format_number(cell.get("value"), ".2e")
+    m = format_number(cell.get("margin"), ".2g")
+    flag = {"FAIL": " FAIL", "NOT_COMPARABLE": " N-C"}.get(cell.get("verdict", ""), "")
+    return f"{v} (m {m}){flag}"
+
+
+def has_matrix(rs: ResultSet) -> bool:
+    """A scenario with three or more federates, or a federate that did not run one."""
+    from dyncomp.matrix import federates_of
+
+    return bool(rs.refused) or any(len(f) >= 3 for f in federates_of(rs).values())
+
+
+def format_matrix(rs: ResultSet) -> str:
+    """Per scenario and criterion the federate x federate table of the maximum difference and
+    the margin (m); the federates that did not run the scenario, with the reason."""
+    from dyncomp.matrix import matrix_doc
+
+    out = []
+    for sc, m in matrix_doc(rs)["scenarios"].items():
+        feds = m["federates"]
+        out.append(f"== matrix {sc}: {len(feds)} federates")
+        out += [f"   {fed}: not run: {why}" for fed, why in m["refused"].items()]
+        for cid, ent in m["criteria"].items():
+            tol = g(ent["tolerance"]) + f" {ent['unit']}" if ent["tolerance"] is not None else "-"
+            out.append(f"   {cid} [{ent['unit']}] (tolerance {tol}): max difference (margin)")
+            rows = [
+                [fed, *(matrix_cell(c) if i != j else "" for j, c in enumerate(row))]
+                for i, (fed, row) in enumerate(zip(feds, ent["cells"], strict=True))
+            ]
+            out += _table(["", *feds], rows, indent="     ")
+            out += [
+                f"     {c['a']} vs {c['b']}: "
+                + "; ".join(
+                    f"{d['matrix']} {format_number(d.get('max'))} ({d.get('element')}, t = "
+                    f"{g(d.get('t_s'))} s)"
+                    for d in c["rnp"]
+                )
+                for i, row in enumerate(ent["cells"])
+                for j, c in enumerate(row)
+                if c and c.get("rnp") and i < j
+            ]
+    return "\n".join(out)
+
+
 def format_problems(rs: ResultSet) -> str:
     """The scenarios not run and the parts that failed, one line each."""
     out = [f"NOT RUN: {sid}: {why}" for sid, why in rs.not_run]
@@ -163,6 +215,8 @@ def render_terminal(results: ResultSet | Sequence[Comparison]) -> str:
         parts.append(format_checks(rs))
     if len(rs.comparisons) > 1:
         parts.append(format_pairs(rs))
+    if has_matrix(rs):
+        parts.append(format_matrix(rs))
     problems = format_problems(rs)
     if problems:
         parts.append(problems)
