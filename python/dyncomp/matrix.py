@@ -89,13 +89,16 @@ def compare_all(
 ) -> tuple[list[Comparison], list[str]]:
     """Every pair (i < j) of the logs of each scenario compared; notes (a scenario with one
     log only). ``names``: the federate of each log (default: its metadata's)."""
-    names = unique_names(logs, names)
+    names = list(names) if names is not None else [federate_name(lg) for lg in logs]
     by: dict[str, list[tuple[str, FederateLog]]] = {}
     for n, lg in zip(names, logs, strict=True):
         by.setdefault(scenario_of(lg), []).append((n, lg))
     out: list[Comparison] = []
     notes: list[str] = []
     for sc, group in by.items():
+        # a name given twice within a scenario: "#2", "#3"
+        uniq = unique_names([lg for _, lg in group], [n for n, _ in group])
+        group = list(zip(uniq, (lg for _, lg in group), strict=True))
         if len(group) < 2:
             notes.append(f"{sc}: one log only ({group[0][0]}), nothing to compare it with")
         for i in range(len(group)):
