@@ -387,7 +387,7 @@ def _matrix_html(rs: ResultSet) -> list[str]:
                                 "<br><small>"
                                 + "<br>".join(
                                     e(
-                                        f"{d['matrix']} {format_number(d.get('max'), '.1e')} "
+                                        f"{d['matrix'].split('_')[0]} {format_number(d.get('max'), '.1e')} "
                                         f"{d.get('element')} t={g(d.get('t_s'))}s"
                                     )
                                     for d in c["rnp"]
