@@ -635,12 +635,13 @@ def make_plan(
                 for i, a in enumerate(every)
                 for b in every[i + 1 :]
             ]
-        elif own:
-            plan.comparisons += [CompareJob(scenario.id, own[0].key, j.key) for j in own[1:]]
-        refs = [j for j in own if j.federate in CHECK_FEDERATES]
-        plan.comparisons += [
-            CompareJob(scenario.id, a.key, p.key, True) for p in peers for a in refs
-        ]
+        else:
+            if own:
+                plan.comparisons += [CompareJob(scenario.id, own[0].key, j.key) for j in own[1:]]
+            refs = [j for j in own if j.federate in CHECK_FEDERATES]
+            plan.comparisons += [
+                CompareJob(scenario.id, a.key, p.key, True) for p in peers for a in refs
+            ]
     for fed in CHECK_FEDERATES:
         keys = tuple(j.key for j in plan.logs if j.kind == "run" and j.federate == fed)
         if keys:
@@ -722,6 +723,11 @@ def evaluate(plan: SuitePlan, ex: Execution, title: str = "dyncomp suite") -> Re
         title=title,
         refused=list(plan.refused),
     )
+    # a tool asked for but not installed: one failed part per tool (exit 2, how to install)
+    for tool, why in dict(
+        (f, w) for _, f, w in plan.refused if w.startswith("unavailable")
+    ).items():
+        rs.failures.append(Failure("run", tool, why, 2))
     for cj in plan.comparisons:
         a, b = ex.logs.get(cj.a), ex.logs.get(cj.b)
         if a is None or b is None:
