@@ -101,8 +101,15 @@ def test_matrix_values_equal_pairwise_compare(subs, capsys) -> None:
             for j in range(i + 1, len(feds)):
                 fb = feds[j]
                 pj = subs["root"] / f"pair-{sc}-{fa}-{fb}.json"
-                main(["compare", str(subs["logs"][(sc, fa)]), str(subs["logs"][(sc, fb)]),
-                      "--json", str(pj)])  # fmt: skip
+                main(
+                    [
+                        "compare",
+                        str(subs["logs"][(sc, fa)]),
+                        str(subs["logs"][(sc, fb)]),
+                        "--json",
+                        str(pj),
+                    ]
+                )
                 pair = json.loads(pj.read_text())["scenarios"][sc][0]
                 for crit in pair["criteria"]:
                     cell = m["criteria"][crit["id"]]["cells"][i][j]
@@ -123,8 +130,10 @@ def test_matrix_values_equal_pairwise_compare(subs, capsys) -> None:
 
 def test_compare_n_logs_equals_matrix(subs) -> None:
     """`dyncomp compare A B C D` (RUN_2's four logs) makes the same matrix as `dyncomp matrix`."""
-    files = [str(subs["logs"][("RUN_2", f)]) for f in
-             ("analytic", "reference", "reference-parity", "seeded-eqeq")]  # fmt: skip
+    files = [
+        str(subs["logs"][("RUN_2", f)])
+        for f in ("analytic", "reference", "reference-parity", "seeded-eqeq")
+    ]
     out = subs["root"] / "n.json"
     rc = main(["compare", *files, "--json", str(out)])
     n = json.loads(out.read_text())
@@ -151,8 +160,11 @@ def test_junit_one_case_per_pair_and_criterion(subs) -> None:
     names = {(tc.get("classname"), tc.get("name")) for tc in cases}
     assert len(names) == len(cases)  # each pair x criterion its own case
     fails = [tc for tc in cases if tc.find("failure") is not None]
-    assert fails and all("likely cause 1: eqeq_iers1996" in tc.find("failure").text for tc in fails
-                         if "seeded-eqeq" in tc.get("classname"))  # fmt: skip
+    assert fails and all(
+        "likely cause 1: eqeq_iers1996" in tc.find("failure").text
+        for tc in fails
+        if "seeded-eqeq" in tc.get("classname")
+    )
 
 
 def test_rnp_split_in_every_report(subs, capsys) -> None:
@@ -172,8 +184,13 @@ def test_rnp_split_in_every_report(subs, capsys) -> None:
     assert re.search(r"by matrix: P [0-9.e+-]+ \(P_\d\d, t = [0-9.e+]+ s\); N .*; R ", xml)
     html = (subs["out"] / "m.html").read_text()
     assert "rnp_elements by matrix (max, element, time of max): P " in html
-    main(["compare", str(subs["logs"][("RUN_2", "reference")]),
-          str(subs["logs"][("RUN_2", "seeded-eqeq")])])  # fmt: skip
+    main(
+        [
+            "compare",
+            str(subs["logs"][("RUN_2", "reference")]),
+            str(subs["logs"][("RUN_2", "seeded-eqeq")]),
+        ]
+    )
     term = capsys.readouterr().out
     assert re.search(r"rnp_elements by matrix: P .*; N .*; R 5\.\d+e-09 \(R_\d\d, t = ", term)
     assert "likely cause 1: eqeq_iers1996" in term
@@ -212,8 +229,18 @@ def test_report_written_when_diagnosis_raises(subs, monkeypatch, tmp_path) -> No
 
     monkeypatch.setattr(dyncomp.diagnose, "likely_causes", boom)
     files = [str(subs["logs"][("RUN_2", f)]) for f in ("reference", "seeded-eqeq")]
-    rc = main(["compare", *files, "--json", str(tmp_path / "a.json"), "--html",
-               str(tmp_path / "a.html"), "--junit", str(tmp_path / "a.xml")])  # fmt: skip
+    rc = main(
+        [
+            "compare",
+            *files,
+            "--json",
+            str(tmp_path / "a.json"),
+            "--html",
+            str(tmp_path / "a.html"),
+            "--junit",
+            str(tmp_path / "a.xml"),
+        ]
+    )
     c = json.loads((tmp_path / "a.json").read_text())["scenarios"]["RUN_2"][0]
     assert rc == 1 and c["likely_causes"] == []
     assert "RuntimeError: diagnosis exploded" in c["likely_causes_error"]

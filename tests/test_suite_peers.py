@@ -99,7 +99,7 @@ def test_cells_a_tool_cannot_run_say_why(tmp_path, monkeypatch, capsys) -> None:
             "RUN_3B",
             "--federates",
             "reference,orekit,gmat",
-        ]  # fmt: skip
+        ]
     )
     term = capsys.readouterr().out
     doc = json.loads((out / "summary.json").read_text())
@@ -144,9 +144,10 @@ def _peer_ready(tool: str) -> None:
 
 @pytest.mark.peers
 def test_suite_with_orekit(tmp_path: Path) -> None:
-    """reference and Orekit on RUN_2 and RUN_7A: RUN_2 FAILs TC2 by ~5.7e-9 in R only (IERS
-    1996's equation of the equinoxes, the likely cause ranked first), RUN_7A passes."""
-    _peer_ready("orekit")
+    """reference and Orekit on RUN_2, RUN_3B and RUN_7A: RUN_2 FAILs TC2 by ~5.7e-9 in R only
+    (IERS 1996's equation of the equinoxes, the likely cause ranked first), RUN_3B passes,
+    RUN_7A is refused (DE405 not in Orekit's data; no --allow-substitutes) with the reason."""
+    _peer_ready("orekit")  # fails with the install instruction when Orekit is missing
     out = tmp_path / "out"
     rc = main(
         [
@@ -155,22 +156,28 @@ def test_suite_with_orekit(tmp_path: Path) -> None:
             str(out),
             "--scenarios",
             "RUN_2",
+            "RUN_3B",
             "RUN_7A",
             "--federates",
             "reference,orekit",
-        ]  # fmt: skip
+        ]
     )
     doc = json.loads((out / "summary.json").read_text())
     comps = {c["scenario"]: c for cs in doc["scenarios"].values() for c in cs}
-    r2, r7 = comps["RUN_2"], comps["RUN_7A"]
+    r2, r7 = comps["RUN_2"], comps["RUN_3B"]
     crit2 = {c["id"]: c for c in r2["criteria"]}
     split = {d["matrix"]: d["max"] for d in crit2["rnp_elements"]["details"]["by_matrix"]}
     pos7 = next(c for c in r7["criteria"] if c["id"].startswith("pos"))
-    print(f"RUN_2 {r2['status']}: RNP {split}; cause {r2['likely_causes'][0]['kind']} "
-          f"{r2['likely_causes'][0]['estimate']} rad; RUN_7A {r7['status']} {pos7['value']} m")  # fmt: skip
+    print(
+        f"RUN_2 {r2['status']}: RNP {split}; cause {r2['likely_causes'][0]['kind']} "
+        f"{r2['likely_causes'][0]['estimate']} rad; RUN_3B {r7['status']} {pos7['value']} m"
+    )
     assert rc == 1 and r2["status"] == "FAIL" and r7["status"] == "PASS"
     assert 5.0e-9 < split["R"] < 6.5e-9 and split["P"] < 1e-10 and split["N"] < 1e-10
     assert r2["likely_causes"][0]["kind"] == "eqeq_iers1996"
     assert r7["likely_causes"] is None
     assert pos7["value"] < 1e-3
     assert doc["matrix"]["scenarios"]["RUN_2"]["federates"] == ["dyncomp-reference", "orekit"]
+    (ref7,) = doc["refused"]
+    assert ref7["scenario"] == "RUN_7A" and "DE405" in ref7["reason"]
+    assert ref7["reason"].startswith("refused: ") and "--allow-substitutes" in ref7["reason"]
