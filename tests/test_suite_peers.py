@@ -44,7 +44,8 @@ def test_federates_compare_every_pair() -> None:
     logs = {sc: sum(j.scenario == sc for j in every.logs) for sc in ids}
     print("logs per scenario", logs, "pairs default", _pairs(default), "every", _pairs(every))
     assert logs == {"RUN_2": 3, "RUN_3B": 4}  # RUN_3B: jeod and jeod state+RNP
-    assert _pairs(every) == {sc: n * (n - 1) // 2 for sc, n in logs.items()}
+    # every pair but JEOD's two views of its one run (state, state+RNP: the same rows)
+    assert _pairs(every) == {"RUN_2": 3, "RUN_3B": 4 * 3 // 2 - 1}
     assert _pairs(default) == {"RUN_2": 2, "RUN_3B": 5}
     assert every.refused == [] and default.refused == []
 

@@ -599,7 +599,9 @@ def make_plan(
     :class:`DyncompInputError`. A scenario whose models or data files are missing is put in
     ``not_run`` with the reason; a scenario a peer tool refuses (or a tool not installed) in
     ``refused`` with the tool's reason. ``all_pairs``: every pair of the scenario's logs is
-    compared (the N-federate matrix), not only the default pairs of the module docstring."""
+    compared (the N-federate matrix), not only the default pairs of the module docstring; the
+    logs one folder imports for one run (JEOD's state and state+RNP) are not compared with each
+    other (they are the same rows)."""
     sources = list(default_sources() if sources is None else sources)
     names = [s.name for s in sources]
     if len(set(names)) != len(names):
@@ -634,6 +636,7 @@ def make_plan(
                 CompareJob(scenario.id, a.key, b.key, peer=b in peers or a in peers)
                 for i, a in enumerate(every)
                 for b in every[i + 1 :]
+                if a.source != b.source or a.kind == "run"  # not JEOD's two views of one run
             ]
         else:
             if own:
