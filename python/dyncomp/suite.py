@@ -525,6 +525,8 @@ class PeerSource(LogSource):
         config = adapter.configure(scenario, self.allow_substitutes)
         log = adapter.run(config, scenario)
         log.meta["federate"] = job.federate
+        if not log.source or Path(log.source).is_absolute():  # a temporary file of the run
+            log.source = f"{self.tool}:{scenario.id}"
         return log
 
 

@@ -458,8 +458,10 @@ def write_html(
         f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{e(title)}</title>"
         f"<style>{_CSS}</style></head><body><h1>{e(title)}</h1>",
         f"<p>verdict <b>{rs.verdict.value}</b> (exit code {rs.exit_code()})</p>",
-        "<h2>Overview</h2>",
     ]
+    if has_matrix(rs):  # the heat maps first: which tools agree, on what, by how much
+        parts += _matrix_html(rs)
+    parts.append("<h2>Overview</h2>")
     parts += _table(
         ["scenario", "criteria", "A", "B", "status", "summary"],
         [
@@ -479,8 +481,6 @@ def write_html(
     )
     if len(rs.comparisons) > 1:
         parts += _pairs_html(rs)
-    if has_matrix(rs):
-        parts += _matrix_html(rs)
     parts += _problems_html(rs)
     if rs.notes:
         parts.append("<h2>Notes</h2><ul>" + "".join(f"<li>{e(n)}</li>" for n in rs.notes) + "</ul>")
