@@ -302,3 +302,14 @@ def test_html_renders_in_chromium(subs) -> None:
     data = png.read_bytes()
     print(f"screenshot {png}: {len(data)} bytes")
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 20_000
+
+
+def test_matrix_two_logs_of_one_scenario(subs, tmp_path, capsys) -> None:
+    """A federate folder with two logs of one scenario is refused, naming both files."""
+    fed = tmp_path / "sub" / "reference"
+    fed.mkdir(parents=True)
+    for name in ("RUN_2.parquet", "RUN_2.again.parquet"):
+        shutil.copy(subs["logs"][("RUN_2", "reference")], fed / name)
+    assert main(["matrix", str(tmp_path / "sub")]) == 2
+    err = capsys.readouterr().err
+    assert "2 files for RUN_2 (RUN_2.again.parquet, RUN_2.parquet)" in err

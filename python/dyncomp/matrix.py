@@ -253,6 +253,12 @@ def federates_of(rs: ResultSet) -> dict[str, list[str]]:
     return out
 
 
+def wants_matrix(rs: ResultSet) -> bool:
+    """A scenario with three or more federates, or a federate that did not run one: the
+    reports then show the matrix."""
+    return bool(rs.refused) or any(len(f) >= 3 for f in federates_of(rs).values())
+
+
 def _cell(c: Comparison, f, a: str, b: str) -> dict[str, Any]:
     from dyncomp.report.details import rnp_split
 
@@ -354,4 +360,5 @@ __all__ = [
     "matrix_main",
     "read_submission",
     "read_submissions",
+    "wants_matrix",
 ]

@@ -554,6 +554,10 @@ class ResultSet:
         doc["refused"] = [
             {"scenario": s, "federate": f, "reason": why} for s, f, why in self.refused
         ]
+        from dyncomp.matrix import matrix_doc, wants_matrix  # a view of the comparisons
+
+        if wants_matrix(self):
+            doc["matrix"] = matrix_doc(self)
         return doc
 
     def to_json(self, with_series: bool = True) -> str:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -17,17 +16,9 @@ def results_to_dict(results: ResultSet | Sequence[Comparison]) -> dict[str, Any]
     and the likely causes of a FAIL, ``analytic_checks`` (when run), ``not_run``,
     ``failures``, ``notes``, ``refused``; and ``matrix`` (:func:`dyncomp.matrix.matrix_doc`)
     when a scenario has three or more federates or a federate did not run one."""
-    from dyncomp.report.terminal import has_matrix
-
-    rs = ResultSet.of(results)
-    doc = rs.to_dict()
-    if has_matrix(rs):
-        from dyncomp.matrix import matrix_doc
-
-        doc["matrix"] = matrix_doc(rs)
-    return doc
+    return ResultSet.of(results).to_dict()
 
 
 def write_json(results: ResultSet | Sequence[Comparison], path: str | Path) -> None:
     """:func:`results_to_dict` as one JSON document, inf and NaN as strings; atomic."""
-    atomic_write_text(path, json.dumps(results_to_dict(results), indent=1, allow_nan=False))
+    atomic_write_text(path, ResultSet.of(results).to_json())

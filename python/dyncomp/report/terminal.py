@@ -162,9 +162,9 @@ def matrix_cell(cell: dict | None) -> str:
 
 def has_matrix(rs: ResultSet) -> bool:
     """A scenario with three or more federates, or a federate that did not run one."""
-    from dyncomp.matrix import federates_of
+    from dyncomp.matrix import wants_matrix
 
-    return bool(rs.refused) or any(len(f) >= 3 for f in federates_of(rs).values())
+    return wants_matrix(rs)
 
 
 def format_matrix(rs: ResultSet) -> str:
