@@ -39,10 +39,17 @@ def attach_causes(comp: Comparison, a: FederateLog, b: FederateLog, top: int = T
     ``causes = []`` and says why in ``causes_error``: a report is always written."""
     if not comp.failed:
         return
+    import warnings
+
+    import numpy as np
+
     try:
         from dyncomp.diagnose import likely_causes
 
-        comp.causes = list(likely_causes(a, b, top=top))
+        # a degenerate log (zeros, inf) makes fits divide by zero: no warning on stderr
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            comp.causes = list(likely_causes(a, b, top=top))
     except Exception as exc:  # the diagnosis must never cost the report
         comp.causes = []
         comp.causes_error = f"{type(exc).__name__}: {exc}"
