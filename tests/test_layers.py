@@ -51,6 +51,7 @@ LAYERS: list[tuple[str, tuple[str, ...]]] = [
     ("conventions", ("dyncomp.conventions",)),
     ("validate/diagnose/plan", ("dyncomp.validate", "dyncomp.diagnose", "dyncomp.plan")),
     ("report", ("dyncomp.report",)),
+    ("matrix", ("dyncomp.matrix",)),
     ("suite", ("dyncomp.suite",)),
     ("campaign", ("dyncomp.campaign",)),
     # the commands: each package's cli module, then the top-level parser and the public facade
@@ -77,6 +78,11 @@ ALLOWED: dict[tuple[str, str], str] = {
         "dyncomp.importers",
     ): "FederateLog.from_arrays is the documented convenience constructor; it forwards (lazily) "
     "to dyncomp.importers.builder.from_arrays, where the conversions live",
+    ("dyncomp.results", "dyncomp.matrix"): "ResultSet.to_dict embeds the federate x federate "
+    "matrix (a view of its comparisons) so that summary.json reads back to itself; lazy import. "
+    "To fold: move matrix_doc and its RNP-split cells below the results layer",
+    ("dyncomp.report", "dyncomp.matrix"): "the reporters draw the matrix view (matrix_doc, "
+    "anchor, wants_matrix); lazy imports. Same fold as above",
 }
 
 LAYER_OF = {unit: i for i, (_, units) in enumerate(LAYERS) for unit in units}

@@ -333,7 +333,7 @@ def matrix_main(argv: list[str]) -> int:
         args = p.parse_args(argv)
     except SystemExit as e:
         return 0 if e.code == 0 else 2
-    from dyncomp.compare.cli import report_all
+    from dyncomp.report import report_all
 
     try:
         logs, names = read_submissions(args.dir)

@@ -34,26 +34,7 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
-def report_all(rs: ResultSet, args: argparse.Namespace, prog: str, text: str | None = None) -> int:
-    """The terminal report (``text``, or the whole :func:`render_terminal`), then the files
-    asked for (--json, --junit, --html); the exit code of the result set (2 when a report
-    cannot be written)."""
-    from dyncomp.report import render_terminal, write_html, write_json, write_junit
-
-    print(render_terminal(rs) if text is None else text)
-    try:
-        if args.json:
-            write_json(rs, args.json)
-        if args.junit:
-            write_junit(rs, args.junit)
-        if args.html:
-            write_html(rs, args.html)
-    except OSError as e:
-        from dyncomp.errors import os_error_line
-
-        print(f"{prog}: error writing report: {os_error_line(e)}", file=sys.stderr)
-        return 2
-    return rs.exit_code()
+from dyncomp.report import report_all  # noqa: E402  (re-exported: the reporters' entry point)
 
 
 def main_compare(argv: list[str]) -> int:
