@@ -12,7 +12,9 @@ use dyncomp_atmos::{
 };
 use dyncomp_math::read_data;
 
-const TJT_VERIF: f64 = 11544.0 + (1.0 * 3600.0 + 31.0 * 60.0 + 48.0) / 86400.0;
+mod common;
+use common::{jeod_rows, verif_inputs, JEOD_TABLES};
+
 const BOUND: f64 = 1e-12;
 
 fn fields(o: &MetOutput) -> [(&'static str, f64); 21] {
@@ -98,19 +100,9 @@ fn fast_met_matches_today_on_jeod_verification_rows() {
     let mut t = Tally::default();
     let mut fast = MetFastCache::new();
     let mut worst_vs_jeod = 0.0f64;
-    for name in ["met_t01_gram", "met_t01_jac", "met_t02_gram", "met_t02_jac"] {
-        let text = read_data(&format!("met/{name}.csv"));
-        for l in text.lines().skip(1).filter(|l| !l.trim().is_empty()) {
-            let v: Vec<f64> = l.split(',').map(|s| s.trim().parse().unwrap()).collect();
-            let inp = MetInputs {
-                alt_geodetic_m: v[3],
-                lat_geodetic_rad: v[4],
-                lon_rad: v[5],
-                tjt_utc: TJT_VERIF,
-                f107: 230.0,
-                f107_avg: 230.0,
-                ap: 20.3,
-            };
+    for name in JEOD_TABLES {
+        for v in jeod_rows(name) {
+            let inp = verif_inputs(&v);
             let opt = MetOptions::default();
             let r = met_atmosphere_cached(&mut MetCache::new(), &inp, opt).unwrap();
             let f = met_atmosphere_fast(&mut fast, &inp, opt).unwrap();

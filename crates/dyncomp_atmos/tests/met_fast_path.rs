@@ -11,9 +11,9 @@ use dyncomp_atmos::{
     met_atmosphere_cached, met_atmosphere_with, GeomagneticIndex, MetCache, MetFlavor, MetInputs,
     MetOptions, MetOutput,
 };
-use dyncomp_math::read_data;
 
-const TJT_VERIF: f64 = 11544.0 + (1.0 * 3600.0 + 31.0 * 60.0 + 48.0) / 86400.0;
+mod common;
+use common::{jeod_rows, verif_inputs, JEOD_TABLES, TJT_VERIF};
 
 fn fields(o: &MetOutput) -> [f64; 23] {
     [
@@ -81,20 +81,10 @@ fn fast_path_reproduces_reference_on_jeod_rows() {
     let mut t = Tally::default();
     let mut cache = MetCache::new();
     let mut worst_vs_jeod = 0.0f64;
-    for name in ["met_t01_gram", "met_t01_jac", "met_t02_gram", "met_t02_jac"] {
-        let text = read_data(&format!("met/{name}.csv"));
+    for name in JEOD_TABLES {
         let mut rows = 0;
-        for l in text.lines().skip(1).filter(|l| !l.trim().is_empty()) {
-            let v: Vec<f64> = l.split(',').map(|s| s.trim().parse().unwrap()).collect();
-            let inp = MetInputs {
-                alt_geodetic_m: v[3],
-                lat_geodetic_rad: v[4],
-                lon_rad: v[5],
-                tjt_utc: TJT_VERIF,
-                f107: 230.0,
-                f107_avg: 230.0,
-                ap: 20.3,
-            };
+        for v in jeod_rows(name) {
+            let inp = verif_inputs(&v);
             let opt = MetOptions::default();
             let r = met_atmosphere_cached(&mut MetCache::new(), &inp, opt).unwrap();
             let f1 = met_atmosphere_with(&inp, opt).unwrap();

@@ -7,26 +7,8 @@ use dyncomp_atmos::{
 };
 use dyncomp_math::read_data;
 
-/// TJT of the JEOD verification runs' UTC 2000-01-01 01:31:48.0 (TJT = MJD - 40000).
-const TJT_VERIF: f64 = 11544.0 + (1.0 * 3600.0 + 31.0 * 60.0 + 48.0) / 86400.0;
-
-fn jeod_rows(name: &str) -> Vec<[f64; 6]> {
-    let text = read_data(&format!("met/{name}.csv"));
-    let mut lines = text.lines();
-    let header = lines.next().expect("empty table");
-    assert_eq!(
-        header.trim(),
-        "t,rho,temp,alt,lat,lon",
-        "unexpected columns in {name}"
-    );
-    lines
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| {
-            let v: Vec<f64> = l.split(',').map(|s| s.trim().parse().unwrap()).collect();
-            [v[0], v[1], v[2], v[3], v[4], v[5]]
-        })
-        .collect()
-}
+mod common;
+use common::{jeod_rows, verif_inputs, JEOD_TABLES, TJT_VERIF};
 
 #[test]
 fn jeod_verification_tables_every_row() {
@@ -34,20 +16,12 @@ fn jeod_verification_tables_every_row() {
     let mut worst_abs_rho: f64 = 0.0;
     let mut worst_rel_t: f64 = 0.0;
     let mut count = 0;
-    for name in ["met_t01_gram", "met_t01_jac", "met_t02_gram", "met_t02_jac"] {
+    for name in JEOD_TABLES {
         let rows = jeod_rows(name);
         assert!(!rows.is_empty(), "{name} has no rows");
         let (mut tr, mut ta, mut tt): (f64, f64, f64) = (0.0, 0.0, 0.0);
         for r in &rows {
-            let inp = MetInputs {
-                alt_geodetic_m: r[3],
-                lat_geodetic_rad: r[4],
-                lon_rad: r[5],
-                tjt_utc: TJT_VERIF,
-                f107: 230.0,
-                f107_avg: 230.0,
-                ap: 20.3,
-            };
+            let inp = verif_inputs(r);
             let o = met_atmosphere(&inp).unwrap();
             let rel_rho = (o.density_kgpm3 / r[1] - 1.0).abs();
             let abs_rho = (o.density_kgpm3 - r[1]).abs();
