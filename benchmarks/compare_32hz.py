@@ -32,6 +32,16 @@ def generate(scenario_id: str, cache: Path) -> tuple[Path, Path]:
     a_path = cache / f"{scenario_id}_32hz_A.parquet"
     b_path = cache / f"{scenario_id}_32hz_B.parquet"
     if a_path.exists() and b_path.exists():
+        import pyarrow.parquet as pq
+
+        from dyncomp.logio import PARQUET_BLAKE3_KEY, read_log, write_log
+
+        for p in (a_path, b_path):
+            if PARQUET_BLAKE3_KEY not in (pq.read_metadata(p).metadata or {}):
+                # written before the single-page layout: rewrite it as write_log writes now
+                t0 = time.perf_counter()
+                write_log(read_log(p), p)
+                print(f"rewrote {p.name} in write_log's layout in {time.perf_counter() - t0:.1f} s")
         return a_path, b_path
     from dyncomp import _core
     from dyncomp.catalogue import load_scenario
@@ -61,13 +71,56 @@ def generate(scenario_id: str, cache: Path) -> tuple[Path, Path]:
     return a_path, b_path
 
 
+def phases(a_path: Path, b_path: Path) -> None:
+    """Where the time of one `dyncomp compare A B` goes, in this process (after the imports)."""
+    import pyarrow.parquet as pq
+
+    from dyncomp import logio
+    from dyncomp.compare.engine import compare_logs
+    from dyncomp.report import format_table
+    from dyncomp.results import ResultSet
+
+    rows = []
+    logs = []
+    for p in (a_path, b_path):
+        t0 = time.perf_counter()
+        pf = pq.ParquetFile(p)
+        arrays = logio._mapped_columns(p, pf)
+        t1 = time.perf_counter()
+        raw = pf.metadata.metadata[b"dyncomp"]
+        logio.content_blake3(raw, arrays)
+        t2 = time.perf_counter()
+        log = logio.read_log(p)
+        t3 = time.perf_counter()
+        logio.validate_columns(log.columns, p)
+        t4 = time.perf_counter()
+        rows += [
+            (f"{p.name}: map the columns (footer, page headers)", t1 - t0),
+            (f"{p.name}: BLAKE3 content hash", t2 - t1),
+            (f"{p.name}: read_log (map + hash + validation)", t3 - t2),
+            (f"{p.name}: validate_columns alone", t4 - t3),
+        ]
+        logs.append(log)
+    t0 = time.perf_counter()
+    comp = compare_logs(logs[0], logs[1])
+    t1 = time.perf_counter()
+    format_table(ResultSet([comp], title="x"))
+    t2 = time.perf_counter()
+    rows += [("compare_logs", t1 - t0), ("format_table (terminal report)", t2 - t1)]
+    for what, dt in rows:
+        print(f"  {what:<60} {dt:7.3f} s")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenario", default="RUN_7D")
     ap.add_argument("--cache", type=Path, default=Path(".bench_cache"))
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--phases", action="store_true", help="also time the phases in process")
     args = ap.parse_args()
     a_path, b_path = generate(args.scenario, args.cache)
+    if args.phases:
+        phases(a_path, b_path)
     import pyarrow.parquet as pq
 
     md = pq.read_metadata(a_path)

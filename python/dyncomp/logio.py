@@ -16,6 +16,8 @@ import datetime as _dt
 import hashlib
 import json
 import math
+import mmap
+import os
 import re
 import stat
 import tomllib
@@ -594,6 +596,10 @@ def validate_meta(meta: Any, path: str | Path = "<log>") -> LogMeta:
     )
 
 
+#: rows per block of the columnar validation kernels (temporaries stay in the CPU cache)
+_BLOCK = 1 << 16
+
+
 def _rotation_problem(M: np.ndarray) -> tuple[int, str] | None:
     """First row whose 3x3 matrix is not a rotation (orthonormal, det +1), and why."""
     with np.errstate(all="ignore"):
@@ -607,6 +613,44 @@ def _rotation_problem(M: np.ndarray) -> tuple[int, str] | None:
         f"not a rotation matrix (max |T T^T - I| = {e[i]:.3g}, det = {det[i]:.6g}; "
         f"tolerance {ORTHO_TOL:g})"
     )
+
+
+def _rotation_problem_columns(cols: list[np.ndarray]) -> tuple[int, str] | None:
+    """:func:`_rotation_problem` of the matrices whose nine row-major elements are ``cols``,
+    evaluated on the columns block by block (T T^T and the determinant by cofactors, no
+    (n, 3, 3) copy); the row found is described by :func:`_rotation_problem` itself."""
+    n = len(cols[0])
+    with np.errstate(all="ignore"):
+        for lo in range(0, n, _BLOCK):
+            a, b, c, d, e, f, g, h, i = (x[lo : lo + _BLOCK] for x in cols)
+            err = np.abs(a * a + b * b + c * c - 1.0)
+            for v in (
+                d * d + e * e + f * f - 1.0,
+                g * g + h * h + i * i - 1.0,
+                a * d + b * e + c * f,
+                a * g + b * h + c * i,
+                d * g + e * h + f * i,
+            ):
+                np.maximum(err, np.abs(v), out=err)
+            det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+            bad = ~(err <= ORTHO_TOL) | ~(np.abs(det - 1.0) <= ORTHO_TOL)
+            for j in np.flatnonzero(bad):
+                k = lo + int(j)
+                hit = _rotation_problem(np.array([float(x[k]) for x in cols]).reshape(1, 3, 3))
+                if hit is not None:  # (else within the tolerance by the stacked evaluation)
+                    return k, hit[1]
+    return None
+
+
+def _first_non_finite(arr: np.ndarray) -> int | None:
+    """Row of the first NaN/inf of a column, None if all are finite: one sum over the column
+    (NaN and inf propagate into it); only when the sum is not finite (a bad value, or finite
+    values whose sum overflows) the column is scanned."""
+    with np.errstate(all="ignore"):
+        if np.isfinite(np.add.reduce(arr)):
+            return None
+    bad = np.flatnonzero(~np.isfinite(arr))
+    return int(bad[0]) if bad.size else None
 
 
 def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>") -> None:
@@ -636,9 +680,8 @@ def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>")
     for name, arr in columns.items():
         if arr.shape != (n,):
             raise _err(path, f"column {name!r}: {arr.shape[0]} values, expected {n} (as t_s)")
-        bad = np.flatnonzero(~np.isfinite(arr))
-        if bad.size:
-            i = int(bad[0])
+        i = _first_non_finite(arr)
+        if i is not None:
             where = f"t = {float(t[i])!r} s" if name != "t_s" else "time"
             raise ColumnError(
                 path,
@@ -681,16 +724,14 @@ def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>")
             )
     qn = ["q_j2000_body_s", "q_j2000_body_x", "q_j2000_body_y", "q_j2000_body_z"]
     if qn[0] in columns:
-        with np.errstate(all="ignore"):
-            norm = np.linalg.norm(np.column_stack([columns[c] for c in qn]), axis=1)
-        bad = np.flatnonzero(~(np.abs(norm - 1.0) <= QUAT_NORM_TOL))
-        if bad.size:
-            i = int(bad[0])
+        hit = _quat_norm_problem([columns[c] for c in qn])
+        if hit is not None:
+            i, norm_i = hit
             raise ColumnError(
                 path,
                 i,
                 "q_j2000_body_s",
-                f"quaternion norm {float(norm[i])!r} is not 1 (tolerance {QUAT_NORM_TOL:g}): not an "
+                f"quaternion norm {norm_i!r} is not 1 (tolerance {QUAT_NORM_TOL:g}): not an "
                 "attitude",
                 f"t = {float(t[i])!r} s",
             )
@@ -698,12 +739,25 @@ def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>")
         names = _mat(stem)
         if names[0] not in columns:
             continue
-        M = np.stack([columns[c] for c in names], axis=1).reshape(-1, 3, 3)
-        hit = _rotation_problem(M)
+        hit = _rotation_problem_columns([columns[c] for c in names])
         if hit is not None:
             raise ColumnError(
                 path, hit[0], names[0], f"{stem}: {hit[1]}", f"t = {float(t[hit[0]])!r} s"
             )
+
+
+def _quat_norm_problem(cols: list[np.ndarray]) -> tuple[int, float] | None:
+    """First row whose quaternion norm is not 1 within QUAT_NORM_TOL, and the norm; block by
+    block, sqrt(s*s + x*x + y*y + z*z) summed in the order np.linalg.norm(axis=1) uses."""
+    n = len(cols[0])
+    with np.errstate(all="ignore"):
+        for lo in range(0, n, _BLOCK):
+            s, x, y, z = (c[lo : lo + _BLOCK] for c in cols)
+            norm = np.sqrt(s * s + x * x + y * y + z * z)
+            bad = np.flatnonzero(~(np.abs(norm - 1.0) <= QUAT_NORM_TOL))
+            if bad.size:
+                return lo + int(bad[0]), float(norm[bad[0]])
+    return None
 
 
 def validate_log(log: FederateLog, path: str | Path = "<log>") -> LogMeta:
@@ -853,6 +907,22 @@ atomic_write_text = write_text_atomic
 SIDECAR_HASH_KEY = "csv_sha256"
 #: Parquet key-value metadata key of the content hash (metadata JSON + every column's data)
 PARQUET_HASH_KEY = b"dyncomp_sha256"
+#: key of the BLAKE3 content hash (:func:`content_blake3`); verified instead of the SHA-256
+#: when present (written beside it since the single-page layout of :func:`write_log`)
+PARQUET_BLAKE3_KEY = b"dyncomp_blake3"
+#: the Parquet layout write_log uses: float64 columns declared required (no nulls, no
+#: definition levels), uncompressed, PLAIN (no dictionary), one row group and one data page per
+#: column up to 2^27 rows (1 GiB of values); each column's values are then one run of bytes of the file,
+#: which read_log maps instead of decoding (:func:`_mapped_columns`)
+PARQUET_WRITE_OPTIONS: dict[str, Any] = {
+    "compression": "none",
+    "use_dictionary": False,
+    "write_page_checksum": True,
+    "data_page_size": 1 << 30,
+    "max_rows_per_page": 1 << 27,
+    "write_batch_size": 1 << 27,
+    "row_group_size": 1 << 27,
+}
 
 
 def _ordered(columns: dict[str, np.ndarray]) -> list[str]:
@@ -860,15 +930,31 @@ def _ordered(columns: dict[str, np.ndarray]) -> list[str]:
     return sorted(columns, key=lambda c: (order.get(c, len(order)), c))
 
 
-def content_sha256(meta_json: bytes, columns: list[tuple[str, np.ndarray]]) -> str:
-    """SHA-256 of a Parquet log's content: the metadata JSON as stored, then per column (in
-    file order) its UTF-8 name, a NUL byte and its values as little-endian float64."""
-    h = hashlib.sha256(b"dyncomp-log-content-v1\0")
+def _le_bytes(arr: np.ndarray) -> memoryview:
+    """The values of a column as little-endian float64 bytes (no copy when they already are)."""
+    return memoryview(np.ascontiguousarray(arr, dtype="<f8")).cast("B")
+
+
+def _content_hash(h: Any, meta_json: bytes, columns: list[tuple[str, np.ndarray]]) -> str:
     h.update(len(meta_json).to_bytes(8, "little") + meta_json)
     for name, arr in columns:
         h.update(name.encode("utf-8", "surrogatepass") + b"\0")
-        h.update(np.ascontiguousarray(arr, dtype="<f8").tobytes())
+        h.update(_le_bytes(arr))
     return h.hexdigest()
+
+
+def content_sha256(meta_json: bytes, columns: list[tuple[str, np.ndarray]]) -> str:
+    """SHA-256 of a Parquet log's content: the metadata JSON as stored, then per column (in
+    file order) its UTF-8 name, a NUL byte and its values as little-endian float64."""
+    return _content_hash(hashlib.sha256(b"dyncomp-log-content-v1\0"), meta_json, columns)
+
+
+def content_blake3(meta_json: bytes, columns: list[tuple[str, np.ndarray]]) -> str:
+    """BLAKE3 of the same content as :func:`content_sha256` (same framing, its own prefix):
+    ~4x faster than SHA-256 here, so reading a large log verifies it at memory speed."""
+    import blake3
+
+    return _content_hash(blake3.blake3(b"dyncomp-log-content-blake3\0"), meta_json, columns)
 
 
 def write_log(log: FederateLog, path: str | Path) -> None:
@@ -887,12 +973,17 @@ def write_log(log: FederateLog, path: str | Path) -> None:
 
         arrays = [(n, np.asarray(log.columns[n], dtype=np.float64)) for n in names]
         raw_meta = meta_json.encode("utf-8")
-        table = pa.table(dict(arrays))
+        schema = pa.schema([pa.field(n, pa.float64(), nullable=False) for n in names])
+        table = pa.table(dict(arrays), schema=schema)
         table = table.replace_schema_metadata(
-            {b"dyncomp": raw_meta, PARQUET_HASH_KEY: content_sha256(raw_meta, arrays).encode()}
+            {
+                b"dyncomp": raw_meta,
+                PARQUET_HASH_KEY: content_sha256(raw_meta, arrays).encode(),
+                PARQUET_BLAKE3_KEY: content_blake3(raw_meta, arrays).encode(),
+            }
         )
         with atomic_path(path) as tmp:
-            pq.write_table(table, tmp, write_page_checksum=True)
+            pq.write_table(table, tmp, **PARQUET_WRITE_OPTIONS)
     elif suffix == ".csv":
         # the pair is written CSV first, sidecar last; the sidecar names the CSV's SHA-256, so
         # a CSV replaced without its sidecar (or an interrupted write) is refused on reading
@@ -930,8 +1021,133 @@ def _load_json(raw: bytes | str, path: Path, what: str) -> Any:
         raise _err(path, f"{what}: not usable JSON ({str(e)[:120]})") from None
 
 
-def _read_parquet(path: Path) -> tuple[dict[str, np.ndarray], Any]:
+def _thrift_struct(buf: bytes, pos: int, depth: int = 0) -> tuple[dict[int, Any], int]:
+    """A Thrift compact-protocol struct at ``pos``: {field id: int or nested struct} (other
+    field types are skipped) and the position after it. Raises IndexError/ValueError on
+    anything malformed (the caller then reads the file with pyarrow)."""
+    if depth > 4:
+        raise ValueError("nested too deep")
+
+    def varint(p: int) -> tuple[int, int]:
+        v = shift = 0
+        while True:
+            b = buf[p]
+            p += 1
+            v |= (b & 0x7F) << shift
+            if not b & 0x80:
+                return v, p
+            shift += 7
+            if shift > 63:
+                raise ValueError("varint too long")
+
+    def skip(p: int, typ: int) -> int:
+        if typ in (1, 2):
+            return p
+        if typ == 3:
+            return p + 1
+        if typ in (4, 5, 6):
+            return varint(p)[1]
+        if typ == 7:
+            return p + 8
+        if typ == 8:
+            size, p = varint(p)
+            return p + size
+        if typ in (9, 10):
+            head = buf[p]
+            p += 1
+            size, et = head >> 4, head & 0x0F
+            if size == 15:
+                size, p = varint(p)
+            if size > len(buf):
+                raise ValueError("list too long")
+            for _ in range(size):
+                p = p + 1 if et in (1, 2) else skip(p, et)
+            return p
+        if typ == 12:
+            return _thrift_struct(buf, p, depth + 1)[1]
+        raise ValueError(f"thrift type {typ}")  # maps are not in a page header
+
+    out: dict[int, Any] = {}
+    fid = 0
+    while True:
+        b = buf[pos]
+        pos += 1
+        if b == 0:
+            return out, pos
+        delta, typ = b >> 4, b & 0x0F
+        if delta:
+            fid += delta
+        else:
+            z, pos = varint(pos)
+            fid = (z >> 1) ^ -(z & 1)
+        if typ in (4, 5, 6):
+            z, pos = varint(pos)
+            out[fid] = (z >> 1) ^ -(z & 1)
+        elif typ == 12:
+            out[fid], pos = _thrift_struct(buf, pos, depth + 1)
+        else:
+            pos = skip(pos, typ)
+
+
+def _mapped_columns(path: Path, pf: Any) -> list[tuple[str, np.ndarray]] | None:
+    """The columns of a Parquet file in write_log's layout (:data:`PARQUET_WRITE_OPTIONS`) as
+    read-only views of the file mapped into memory: no decoding, no copy. None when the file
+    has another layout (it is then read by pyarrow). Checked per column from the footer and
+    the page header: required flat DOUBLE, uncompressed, no dictionary, one PLAIN data page
+    holding exactly the row group's values and filling the column chunk."""
     import pyarrow as pa
+
+    md = pf.metadata
+    n = md.num_rows
+    if md.num_row_groups != 1 or not 0 < n <= 1 << 27:
+        return None
+    names = pf.schema_arrow.names
+    if len(names) != md.num_columns or any(f.type != pa.float64() for f in pf.schema_arrow):
+        return None
+    rg = md.row_group(0)
+    with open(path, "rb") as f:
+        size = os.fstat(f.fileno()).st_size
+        if size == 0:
+            return None
+        mm = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
+    out = []
+    nbytes = 8 * n
+    for j, name in enumerate(names):
+        c, sc = rg.column(j), md.schema.column(j)
+        if (
+            sc.path != name
+            or sc.max_definition_level != 0
+            or sc.max_repetition_level != 0
+            or c.physical_type != "DOUBLE"
+            or c.compression != "UNCOMPRESSED"
+            or c.has_dictionary_page
+            or c.file_path
+            or c.num_values != n
+        ):
+            return None
+        off, total = c.data_page_offset, c.total_compressed_size
+        if off < 4 or total <= nbytes or off + total > size:
+            return None
+        try:
+            head, hlen = _thrift_struct(mm[off : off + min(total - nbytes, 1024)], 0)
+        except (IndexError, ValueError):
+            return None
+        dph = head.get(5)
+        if (
+            head.get(1) != 0  # DATA_PAGE
+            or head.get(2) != nbytes
+            or head.get(3) != nbytes
+            or not isinstance(dph, dict)
+            or dph.get(1) != n
+            or dph.get(2) != 0  # PLAIN
+            or hlen + nbytes != total
+        ):
+            return None
+        out.append((name, np.frombuffer(mm, dtype="<f8", count=n, offset=off + hlen)))
+    return out
+
+
+def _read_parquet(path: Path) -> tuple[dict[str, np.ndarray], Any]:
     import pyarrow.parquet as pq
 
     # a damaged Parquet file can fail in pyarrow in many ways (ArrowException, OSError, and
@@ -957,14 +1173,47 @@ def _read_parquet(path: Path) -> tuple[dict[str, np.ndarray], Any]:
     if raw is None:
         raise _err(path, "Parquet key-value metadata has no 'dyncomp' entry (the log metadata)")
     meta = _load_json(raw, path, "metadata 'dyncomp'")
+    want_b3, want_sha = kv.get(PARQUET_BLAKE3_KEY), kv.get(PARQUET_HASH_KEY)
+    # the file's own layout mapped (the content hash then covers every value byte, which the
+    # page checksums cover otherwise); any other layout, or no hash, is decoded by pyarrow
+    # with the page checksums verified
+    arrays = None
+    if want_b3 is not None or want_sha is not None:
+        try:
+            arrays = _mapped_columns(path, pf)
+        except Exception:  # an unexpected footer: pyarrow decodes (and reports) the file
+            arrays = None
+    if arrays is None:
+        arrays = _decode_parquet(pf, path)
+    columns = dict(arrays)
+    if want_b3 is not None:
+        key, got = "BLAKE3", content_blake3(raw, arrays)
+        want = want_b3
+    elif want_sha is not None:
+        key, got = "SHA-256", content_sha256(raw, arrays)
+        want = want_sha
+    if (want_b3 is not None or want_sha is not None) and want != got.encode():
+        raise _err(
+            path,
+            f"content hash mismatch: the data and metadata hash to {got} ({key}) but the "
+            f"file records {want[:64].decode('ascii', 'replace')!r}: the file is damaged "
+            "(bit flips, a partial copy) or was edited; write it again",
+        )
+    return columns, meta
+
+
+def _decode_parquet(pf: Any, path: Path) -> list[tuple[str, np.ndarray]]:
+    """Every column of a Parquet file decoded by pyarrow (page checksums verified), as float64
+    arrays (zero-copy for a single chunk of non-null float64)."""
+    import pyarrow as pa
+
     try:
-        table = pf.read()
+        table = pf.read(use_threads=True)
     except UnicodeDecodeError as e:
         raise _err(path, f"a column name is not UTF-8 text ({e})") from None
     except Exception as e:
         what = "damaged data (page checksum or decoding failed)"
         raise _err(path, f"not a readable Parquet file: {what}: {str(e)[:200]}") from None
-    columns: dict[str, np.ndarray] = {}
     arrays: list[tuple[str, np.ndarray]] = []
     for name, col in zip(table.column_names, table.columns, strict=True):
         if not (pa.types.is_floating(col.type) or pa.types.is_integer(col.type)):
@@ -976,20 +1225,12 @@ def _read_parquet(path: Path) -> tuple[dict[str, np.ndarray], Any]:
         if col.null_count:
             i = int(np.flatnonzero(col.is_null().to_numpy(zero_copy_only=False))[0])
             raise _err(path, f"row {i + 1}, column {name!r}: empty (null) cell")
-        arr = np.asarray(col.to_numpy(zero_copy_only=False), dtype=np.float64)
+        if col.num_chunks == 1 and col.type == pa.float64():
+            arr = col.chunk(0).to_numpy(zero_copy_only=True)
+        else:
+            arr = np.asarray(col.to_numpy(zero_copy_only=False), dtype=np.float64)
         arrays.append((name, arr))
-        columns[name] = arr
-    want = kv.get(PARQUET_HASH_KEY)
-    if want is not None:
-        got = content_sha256(raw, arrays)
-        if want != got.encode():
-            raise _err(
-                path,
-                f"content hash mismatch: the data and metadata hash to {got} but the file "
-                f"records {want[:64].decode('ascii', 'replace')!r}: the file is damaged "
-                "(bit flips, a partial copy) or was edited; write it again",
-            )
-    return columns, meta
+    return arrays
 
 
 def _decode_text(raw: bytes, path: Path) -> str:
