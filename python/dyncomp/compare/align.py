@@ -186,6 +186,27 @@ def interpolate_log(log: FederateLog, tau: np.ndarray, skip_cols: set[str] | Non
     return columns, kept, notes
 
 
+def _common_rows(ta: np.ndarray, tb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`common_time_indices`, with the shortcut for two logs of the same time grid: equal
+    time columns whose steps all exceed the tolerance pair row i with row i (the nearest below
+    is then never within the tolerance), which common_time_indices finds too."""
+    n = len(ta)
+    if n == len(tb) and (n < 2 or float(np.min(ta[1:] - ta[:-1])) > TIME_TOL_S):
+        if np.array_equal(ta, tb):
+            idx = np.arange(n)
+            return idx, idx
+    return common_time_indices(ta, tb)
+
+
+def _take(columns: dict[str, np.ndarray], idx: np.ndarray) -> dict[str, np.ndarray]:
+    """The rows ``idx`` (increasing) of every column: views when they are one contiguous run
+    (two logs on the same grid), else copies; the same values either way."""
+    if idx.size and int(idx[-1]) - int(idx[0]) + 1 == idx.size:
+        lo, hi = int(idx[0]), int(idx[-1]) + 1
+        return {c: v[lo:hi] for c, v in columns.items()}
+    return {c: v[idx] for c, v in columns.items()}
+
+
 def _median_step(t: np.ndarray) -> float:
     return float(np.median(np.diff(t))) if len(t) > 1 else np.inf
 
@@ -193,7 +214,7 @@ def _median_step(t: np.ndarray) -> float:
 @quiet
 def align(a: FederateLog, b: FederateLog, unset_a: set[str], unset_b: set[str]):
     """Both logs on common times: returns (cols_a, cols_b, info dict)."""
-    ia, ib = common_time_indices(a.t, b.t)
+    ia, ib = _common_rows(a.t, b.t)
     if ia.size:
         info = {
             "method": "exact",
@@ -203,8 +224,7 @@ def align(a: FederateLog, b: FederateLog, unset_a: set[str], unset_b: set[str]):
             "interpolated": None,
             "tolerance_s": TIME_TOL_S,
         }
-        ca = {c: v[ia] for c, v in a.columns.items()}
-        cb = {c: v[ib] for c, v in b.columns.items()}
+        ca, cb = _take(a.columns, ia), _take(b.columns, ib)
         cb["t_s"] = ca["t_s"].copy()
         return ca, cb, info
     # no common time: interpolate the denser log onto the sparser log's times

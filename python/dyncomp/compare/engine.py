@@ -48,6 +48,7 @@ from dyncomp.compare.metrics import (
     METRICS,
     NotComparable,
     attitude_consistency,
+    attitude_consistency_bound,
 )
 from dyncomp.logio import FederateLog
 from dyncomp.results import Comparison, Finding, Verdict
@@ -233,7 +234,11 @@ def compare_logs(a: FederateLog, b: FederateLog, criteria: str = "AUTO") -> Comp
         for key, text in models.items():
             if str(key).startswith("deviation."):
                 notes.append(f"DEVIATION in {which} ({log.label}): {text}")
-        chk = attitude_consistency(log.columns)
+        # the exact angle only where the cheap bound does not already keep it under the limit
+        bound = attitude_consistency_bound(log.columns)
+        chk = None
+        if bound is not None and not bound <= ATTITUDE_CONSISTENCY_RAD:
+            chk = attitude_consistency(log.columns)
         if chk is not None and chk[0] > ATTITUDE_CONSISTENCY_RAD:
             notes.append(
                 f"{which} ({log.source or log.label}): quaternion and T_j2000_body disagree by "

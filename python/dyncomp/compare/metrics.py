@@ -25,6 +25,9 @@ from dyncomp.compare.rotations import (
 )
 from dyncomp.logio import mat_columns, vec_columns
 
+#: rows per block of :func:`attitude_consistency`
+_BLOCK = 1 << 15
+
 
 class NotComparable(Exception):
     """The criterion cannot be evaluated (the message is the reason)."""
@@ -188,14 +191,64 @@ def _attitude(c: Cols, meta: dict | None = None) -> np.ndarray | None:
 
 def attitude_consistency(c: Cols) -> tuple[float, float] | None:
     """Largest angle [rad] between a log's T_j2000_body and its quaternion, and its time."""
-    T = _mat(c, "T_j2000_body")
+    tn = mat_columns("T_j2000_body")
     names = ["q_j2000_body_s", "q_j2000_body_x", "q_j2000_body_y", "q_j2000_body_z"]
-    if T is None or not all(n in c for n in names):
+    if not all(n in c for n in tn + names) or not len(c[names[0]]):
         return None
-    q = np.column_stack([c[n] for n in names])
-    ang = rotation_angle(T, quat_to_mat(q / np.linalg.norm(q, axis=1)[:, None]))
-    k = int(np.argmax(ang))
-    return float(ang[k]), float(c["t_s"][k])
+    # block by block (the same operations per row as on the whole stack: the same angles),
+    # so that no (n, 3, 3) temporary of the whole log is built; the first largest angle (or
+    # the first NaN), as np.argmax over all rows
+    best, k_best = -np.inf, 0
+    for lo in range(0, len(c[names[0]]), _BLOCK):
+        blk = {n: c[n][lo : lo + _BLOCK] for n in tn + names}
+        q = np.column_stack([blk[n] for n in names])
+        ang = rotation_angle(
+            _mat(blk, "T_j2000_body"), quat_to_mat(q / np.linalg.norm(q, axis=1)[:, None])
+        )
+        k = int(np.argmax(ang))
+        if np.isnan(ang[k]):
+            return float(ang[k]), float(c["t_s"][lo + k])
+        if ang[k] > best:
+            best, k_best = float(ang[k]), lo + k
+    return best, float(c["t_s"][k_best])
+
+
+def attitude_consistency_bound(c: Cols) -> float | None:
+    """An upper bound of :func:`attitude_consistency` (None where it is None), cheaper: from
+    the largest element difference d between T_j2000_body and the matrix of the normalised
+    quaternion Q. With M = T Q^T = I + E, |E_ij| <= sqrt(3) d (the rows of Q^T are unit
+    vectors); Shepperd's rule then takes the scalar branch (1 + tr M ~ 4) and the angle
+    2 atan2(|v|, |s|) <= 2 |v| / |s| with |v| <= sqrt(3) (2 sqrt(3) d) / (4 |s|), |s| ~ 1:
+    angle <= 3 d (1 + O(d)); the bound returned is 4 d + 1e-14 (rounding)."""
+    tn = mat_columns("T_j2000_body")
+    names = ["q_j2000_body_s", "q_j2000_body_x", "q_j2000_body_y", "q_j2000_body_z"]
+    if not all(n in c for n in tn + names) or not len(c[names[0]]):
+        return None
+    worst = 0.0
+    with np.errstate(all="ignore"):
+        for lo in range(0, len(c[names[0]]), _BLOCK):
+            s, x, y, z = (c[n][lo : lo + _BLOCK] for n in names)
+            inv = 1.0 / np.sqrt(s * s + x * x + y * y + z * z)
+            s, x, y, z = s * inv, x * inv, y * inv, z * inv
+            d = s * s - (x * x + y * y + z * z)
+            q_el = (
+                d + 2 * x * x,
+                2 * (x * y - s * z),
+                2 * (x * z + s * y),
+                2 * (x * y + s * z),
+                d + 2 * y * y,
+                2 * (y * z - s * x),
+                2 * (x * z - s * y),
+                2 * (y * z + s * x),
+                d + 2 * z * z,
+            )
+            for name, qe in zip(tn, q_el, strict=True):
+                m = float(np.max(np.abs(c[name][lo : lo + _BLOCK] - qe)))
+                if not m <= worst:  # larger, or NaN
+                    worst = m
+    if not np.isfinite(worst) or worst > 1e-3:
+        return np.inf  # no bound (then attitude_consistency itself is evaluated)
+    return 4.0 * worst + 1e-14
 
 
 def _need_att(ca, cb, ma=None, mb=None):
