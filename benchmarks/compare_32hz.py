@@ -111,16 +111,47 @@ def phases(a_path: Path, b_path: Path) -> None:
         print(f"  {what:<60} {dt:7.3f} s")
 
 
+_FLOORS = {
+    "python + imports of the compare path": "import dyncomp.compare.cli, pyarrow.parquet",
+    "read both files' bytes into memory (any copying reader)": (
+        "import sys\nfor p in sys.argv[1:]:\n    open(p, 'rb').read()"
+    ),
+    "map both files, BLAKE3 of every byte (the hash floor)": (
+        "import mmap, sys, blake3\nfor p in sys.argv[1:]:\n    f = open(p, 'rb')\n"
+        "    blake3.blake3(mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)).digest()"
+    ),
+    "map both files, one numpy sum over every value (a validation pass)": (
+        "import mmap, sys, numpy as np\nfor p in sys.argv[1:]:\n    f = open(p, 'rb')\n"
+        "    m = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)\n"
+        "    np.add.reduce(np.frombuffer(m, dtype=np.float64, count=len(m) // 8))"
+    ),
+}
+
+
+def floors(a_path: Path, b_path: Path, repeat: int) -> None:
+    """Subprocess wall times of what any `dyncomp compare A B` must at least do."""
+    for what, code in _FLOORS.items():
+        best = float("inf")
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            subprocess.run([sys.executable, "-c", code, str(a_path), str(b_path)], check=True)
+            best = min(best, time.perf_counter() - t0)
+        print(f"  floor: {what:<66} {best:6.2f} s")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenario", default="RUN_7D")
     ap.add_argument("--cache", type=Path, default=Path(".bench_cache"))
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--phases", action="store_true", help="also time the phases in process")
+    ap.add_argument("--floors", action="store_true", help="also time the floors (subprocesses)")
     args = ap.parse_args()
     a_path, b_path = generate(args.scenario, args.cache)
     if args.phases:
         phases(a_path, b_path)
+    if args.floors:
+        floors(a_path, b_path, args.repeat)
     import pyarrow.parquet as pq
 
     md = pq.read_metadata(a_path)

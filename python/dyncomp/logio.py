@@ -597,7 +597,7 @@ def validate_meta(meta: Any, path: str | Path = "<log>") -> LogMeta:
 
 
 #: rows per block of the columnar validation kernels (temporaries stay in the CPU cache)
-_BLOCK = 1 << 16
+_BLOCK = 1 << 14
 
 
 def _rotation_problem(M: np.ndarray) -> tuple[int, str] | None:
@@ -1343,6 +1343,18 @@ def check_input_file(path: Path) -> None:
         raise _err(path, f"is {kind}; give a log file (.parquet or .csv)")
 
 
+def read_logs(paths: list[str | Path]) -> list[FederateLog]:
+    """:func:`read_log` of every path, two at a time in threads (the hash and the numpy
+    validation release the GIL); the error raised is that of the first bad path in order."""
+    if len(paths) < 2:
+        return [read_log(p) for p in paths]
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        futures = [pool.submit(read_log, p) for p in paths]
+    return [f.result() for f in futures]
+
+
 def read_log(path: str | Path) -> FederateLog:
     """Read and fully validate a federate log (.parquet, or .csv + sidecar)."""
     path = Path(path)
@@ -1379,6 +1391,7 @@ __all__ = [
     "content_sha256",
     "mat_columns",
     "read_log",
+    "read_logs",
     "sidecar_path",
     "validate_log",
     "validate_meta",

@@ -14,7 +14,7 @@ import argparse
 import sys
 
 from dyncomp import DyncompInputError
-from dyncomp.logio import read_log
+from dyncomp.logio import read_logs
 from dyncomp.results import ResultSet
 
 
@@ -46,7 +46,7 @@ def main_compare(argv: list[str]) -> int:
 
     paths = [args.a, args.b, *args.more]
     try:
-        logs = [read_log(p) for p in paths]
+        logs = read_logs(paths)
         if len(logs) == 2:
             comps, notes = [compare_pair(logs[0], logs[1], args.criteria)], []
         else:
