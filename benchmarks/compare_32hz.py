@@ -1,13 +1,14 @@
 """`dyncomp compare` of two 32 Hz logs of a whole run (not a test: it prints, it does not assert).
 
     python benchmarks/compare_32hz.py [--scenario RUN_7D] [--cache DIR] [--repeat 3]
+        [--phases] [--floors]
 
 Generates, once, into ``--cache`` (default ``.bench_cache/`` in the working directory) two
 Parquet logs of the parity federate (JEOD RK4 at 0.03125 s) logging every 0.03125 s: 921,601
 rows each for an 8 h scenario, every Appendix A column the scenario logs. Log B is log A with
 1e-6 m added to r_j2000_x (so the comparison has a non-zero, known difference to find). Then
 runs ``dyncomp compare A B`` in a subprocess ``--repeat`` times and prints the best wall time,
-the peak RSS of the child (``resource.getrusage(RUSAGE_CHILDREN)``), the two logs' size in RAM
+the peak RSS of the child (its own ``os.wait4`` resource usage), the two logs' size in RAM
 (rows x columns x 8 bytes, both logs) and the ratios against issue 13's targets (<= 1 s end to
 end; memory <= 3x the two logs).
 """
@@ -16,9 +17,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import resource
+import os
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -123,7 +125,8 @@ _FLOORS = {
     "map both files, one numpy sum over every value (a validation pass)": (
         "import mmap, sys, numpy as np\nfor p in sys.argv[1:]:\n    f = open(p, 'rb')\n"
         "    m = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)\n"
-        "    np.add.reduce(np.frombuffer(m, dtype=np.float64, count=len(m) // 8))"
+        "    with np.errstate(all='ignore'):\n"
+        "        np.add.reduce(np.frombuffer(m, dtype=np.float64, count=len(m) // 8))"
     ),
 }
 
@@ -159,20 +162,26 @@ def main() -> None:
     ram_logs = 2 * rows * ncols * 8
     best = float("inf")
     rc = None
+    peak = 0
     for _ in range(args.repeat):
-        t0 = time.perf_counter()
-        p = subprocess.run(
-            [sys.executable, "-m", "dyncomp", "compare", str(a_path), str(b_path)],
-            capture_output=True,
-            text=True,
-        )
-        best = min(best, time.perf_counter() - t0)
-        rc = p.returncode
+        with tempfile.TemporaryFile("w+") as out, tempfile.TemporaryFile("w+") as err:
+            t0 = time.perf_counter()
+            child = subprocess.Popen(
+                [sys.executable, "-m", "dyncomp", "compare", str(a_path), str(b_path)],
+                stdout=out,
+                stderr=err,
+            )
+            _, status, usage = os.wait4(child.pid, 0)  # this child's own peak RSS
+            best = min(best, time.perf_counter() - t0)
+            child.returncode = rc = os.waitstatus_to_exitcode(status)
+            peak = max(peak, usage.ru_maxrss * 1024)  # KiB on Linux
+            out.seek(0)
+            err.seek(0)
+            stdout, stderr = out.read(), err.read()
         if rc not in (0, 1):
-            print(p.stdout, p.stderr)
+            print(stdout, stderr)
             raise SystemExit(f"dyncomp compare failed with exit code {rc}")
-    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss * 1024  # KiB on Linux
-    print(p.stdout.strip().splitlines()[-1] if p.stdout.strip() else "(no output)")
+    print(stdout.strip().splitlines()[-1] if stdout.strip() else "(no output)")
     print(f"logs: {rows} rows x {ncols} columns each; two logs in RAM {ram_logs / 1e6:.0f} MB")
     print(f"dyncomp compare: best wall {best:.2f} s of {args.repeat} (exit {rc})")
     print(f"  wall / 1 s target            = {best / 1.0:.2f}")
