@@ -724,9 +724,9 @@ def validate_columns(columns: dict[str, np.ndarray], path: str | Path = "<log>")
             )
     qn = ["q_j2000_body_s", "q_j2000_body_x", "q_j2000_body_y", "q_j2000_body_z"]
     if qn[0] in columns:
-        hit = _quat_norm_problem([columns[c] for c in qn])
-        if hit is not None:
-            i, norm_i = hit
+        q_hit = _quat_norm_problem([columns[c] for c in qn])
+        if q_hit is not None:
+            i, norm_i = q_hit
             raise ColumnError(
                 path,
                 i,
@@ -932,7 +932,8 @@ def _ordered(columns: dict[str, np.ndarray]) -> list[str]:
 
 def _le_bytes(arr: np.ndarray) -> memoryview:
     """The values of a column as little-endian float64 bytes (no copy when they already are)."""
-    return memoryview(np.ascontiguousarray(arr, dtype="<f8")).cast("B")
+    a: Any = np.ascontiguousarray(arr, dtype="<f8")
+    return memoryview(a).cast("B")
 
 
 def _content_hash(h: Any, meta_json: bytes, columns: list[tuple[str, np.ndarray]]) -> str:
