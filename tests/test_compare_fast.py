@@ -13,6 +13,7 @@
 from __future__ import annotations
 
 import json
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -231,3 +232,22 @@ def test_same_grid_rows_as_common_time_indices():
         got, ref = _common_rows(ta, tb), common_time_indices(ta, tb)
         assert np.array_equal(got[0], ref[0]) and np.array_equal(got[1], ref[1])
     print(f"same-grid rows: {t.size} paired i with i")
+
+
+def test_blocked_vector_difference_as_the_stacks():
+    from dyncomp.compare.metrics import _BLOCK, _norm_of_difference
+
+    rng = np.random.default_rng(21)
+    n = 2 * _BLOCK + 99
+    A, B = rng.normal(size=(n, 3)) * 7e6, rng.normal(size=(n, 3)) * 7e6
+    B[5, 1] = np.nan  # a row without data
+    B[_BLOCK:, 2] = np.nan  # a component without data from the second block on
+    with np.errstate(invalid="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # the all-NaN blocks of component z
+        series, maxima = _norm_of_difference(list(A.T.copy()), list(B.T.copy()))
+        D = A - B
+        ref = np.linalg.norm(D, axis=1)
+        ref_max = [float(np.nanmax(np.abs(D[:, j]))) for j in range(3)]
+    same = np.array_equal(series, ref, equal_nan=True)
+    print(f"blocked |A - B|: identical {same}; maxima {maxima} vs {ref_max}")
+    assert same and maxima == ref_max

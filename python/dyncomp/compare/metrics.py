@@ -54,24 +54,51 @@ def _missing(which: str, what: str) -> NotComparable:
     return NotComparable(f"column missing in {which}: {what}")
 
 
-def _need_vec(ca: Cols, cb: Cols, stem: str, unit: str):
-    va, vb = _vec(ca, stem, unit), _vec(cb, stem, unit)
-    names = "/".join(vec_columns(stem, unit))
-    if va is None and vb is None:
+def _need_vec_names(ca: Cols, cb: Cols, stem: str, unit: str) -> None:
+    """Raise NotComparable unless both logs have the vector ``stem`` (which one lacks it)."""
+    cols = vec_columns(stem, unit)
+    in_a, in_b = all(n in ca for n in cols), all(n in cb for n in cols)
+    names = "/".join(cols)
+    if not in_a and not in_b:
         raise _missing("A and B", names)
-    if va is None:
+    if not in_a:
         raise _missing("A", names)
-    if vb is None:
+    if not in_b:
         raise _missing("B", names)
-    return va, vb
+
+
+def _need_vec(ca: Cols, cb: Cols, stem: str, unit: str):
+    _need_vec_names(ca, cb, stem, unit)
+    return _vec(ca, stem, unit), _vec(cb, stem, unit)
+
+
+def _norm_of_difference(
+    xa: list[np.ndarray], xb: list[np.ndarray]
+) -> tuple[np.ndarray, list[float]]:
+    """|a - b| per row of two vectors given as component columns, and the largest |a_j - b_j|
+    of each component (NaN ignored): block by block, the same operations per row as
+    ``np.linalg.norm(A - B, axis=1)`` and ``np.nanmax(np.abs(D[:, j]))`` on the stacks, so the
+    same values, without (n, 3) copies of the logs."""
+    n = len(xa[0])
+    out = np.empty(n)
+    maxima: list[list[float]] = [[] for _ in xa]
+    for lo in range(0, n, _BLOCK):
+        d = np.column_stack(
+            [a[lo : lo + _BLOCK] - b[lo : lo + _BLOCK] for a, b in zip(xa, xb, strict=True)]
+        )
+        out[lo : lo + _BLOCK] = np.linalg.norm(d, axis=1)
+        for j, m in enumerate(maxima):
+            m.append(float(np.nanmax(np.abs(d[:, j]))))
+    return out, [float(np.nanmax(np.array(m))) if m else np.nan for m in maxima]
 
 
 def vector_metric(stem: str, unit: str) -> Callable:
     def f(ca, cb, ma, mb):
-        va, vb = _need_vec(ca, cb, stem, unit)
-        d = va - vb
-        per = {f"max_abs_{ax}": float(np.nanmax(np.abs(d[:, j]))) for j, ax in enumerate("xyz")}
-        return np.linalg.norm(d, axis=1), {"norm_of": stem, **per}
+        _need_vec_names(ca, cb, stem, unit)
+        names = vec_columns(stem, unit)
+        series, maxima = _norm_of_difference([ca[n] for n in names], [cb[n] for n in names])
+        per = {f"max_abs_{ax}": maxima[j] for j, ax in enumerate("xyz")}
+        return series, {"norm_of": stem, **per}
 
     return f
 
@@ -88,6 +115,9 @@ def _ecef(c: Cols) -> tuple[np.ndarray | None, str | None]:
 
 
 def pos_ecef(ca, cb, ma, mb):
+    names = vec_columns("r_ecef", "m")
+    if all(n in ca for n in names) and all(n in cb for n in names):  # both logged: by blocks
+        return _norm_of_difference([ca[n] for n in names], [cb[n] for n in names])[0], {"notes": []}
     ra, na = _ecef(ca)
     rb, nb = _ecef(cb)
     if ra is None:
