@@ -5,6 +5,8 @@
 //! * [`dop853_integrate`] / [`Dop853`]: the Dormand-Prince 8(5,3) embedded method with
 //!   step-size control and 7th-order dense output (Hairer, Norsett & Wanner, *Solving
 //!   Ordinary Differential Equations I*, 2nd ed., sec. II.5 and II.10).
+//! * [`Multistep`]: fixed-step Gauss-Jackson (positions) and summed Adams (velocities,
+//!   first-order components) predictor-corrector, self-started by DOP853 (Berry & Healy 2004).
 //! * [`rigid_body`]: Euler's equations, left-transformation quaternion kinematics and the
 //!   gravity-gradient torque, all in body axes and SI units.
 //!
@@ -12,10 +14,15 @@
 
 pub mod dop853;
 mod dop853_tableau;
+pub mod multistep;
 pub mod rigid_body;
 pub mod rk4;
 
 pub use dop853::{dop853_integrate, Dop853, Dop853Settings, IntegrationStats};
+pub use multistep::{
+    CorrectorMode, Multistep, MultistepCoefficients, MultistepSettings, MultistepStats,
+    MULTISTEP_ORDER_MAX, MULTISTEP_ORDER_MIN,
+};
 pub use rigid_body::{
     euler_rigid_body, gravity_gradient_torque, quat_conjugate, quat_derivative,
     quat_from_transform, quat_multiply, quat_normalize, quat_sign_continuity, quat_to_transform,
