@@ -87,6 +87,10 @@ pub enum IntegratorMethod {
     Rk4,
     /// Adaptive Dormand-Prince 8(5,3) with dense output; default policies: `exact`.
     Dop853,
+    /// Fixed-step multistep (Gauss-Jackson for the position, summed Adams for the velocity,
+    /// quaternion and body rate; PECE), self-started by DOP853 at `rtol`/`atol` and restarted at
+    /// every force switch; `step_s` must divide the log interval; default policies: `exact`.
+    GaussJackson,
 }
 
 impl IntegratorMethod {
@@ -96,13 +100,14 @@ impl IntegratorMethod {
             Self::Rk4Parity => "rk4_parity",
             Self::Rk4 => "rk4",
             Self::Dop853 => "dop853",
+            Self::GaussJackson => "gauss_jackson",
         }
     }
     /// The preset of policies used when the contract gives none.
     pub fn default_preset(self) -> PolicyPreset {
         match self {
             Self::Rk4Parity => PolicyPreset::JeodParity,
-            Self::Rk4 | Self::Dop853 => PolicyPreset::Exact,
+            Self::Rk4 | Self::Dop853 | Self::GaussJackson => PolicyPreset::Exact,
         }
     }
 }
@@ -360,11 +365,14 @@ pub struct Wrench {
 #[serde(deny_unknown_fields)]
 pub struct IntegratorConfig {
     pub method: IntegratorMethod,
-    /// Fixed step for rk4 / rk4_parity [s]; initial step guess for dop853.
+    /// Fixed step for rk4 / rk4_parity / gauss_jackson [s]; initial step guess for dop853.
     pub step_s: f64,
-    /// Relative and absolute tolerance (dop853 only).
+    /// Relative and absolute tolerance (dop853; gauss_jackson's DOP853 self-starter).
     pub rtol: f64,
     pub atol: f64,
+    /// Stored derivatives of gauss_jackson (2..=16; absent: 10). Not used by other methods.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub order: Option<usize>,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema)]

@@ -4,7 +4,8 @@
 //! ([`crate::run`]) is a loop over the log times.
 
 use dyncomp_dynamics::{
-    quat_from_transform, quat_normalize, quat_to_transform, rk4_step, Dop853, Dop853Settings,
+    quat_from_transform, quat_normalize, quat_to_transform, rk4_step, CorrectorMode, Dop853,
+    Dop853Settings, Multistep, MultistepSettings,
 };
 use dyncomp_ephem::De405;
 use dyncomp_frames::{
@@ -268,7 +269,18 @@ enum Propagator {
         /// The running stepper of the segment and its held inputs (None: not started).
         stepper: Option<(Dop853<13>, Held)>,
     },
+    /// Fixed-step Gauss-Jackson / summed Adams on the grid k * step, restarted (self-started
+    /// by DOP853) at every segment bound like [`Propagator::Dop853`].
+    GaussJackson {
+        settings: MultistepSettings<13>,
+        bounds: Vec<f64>,
+        seg: usize,
+        stepper: Option<(Multistep<13>, Held)>,
+    },
 }
+
+/// Default number of stored derivatives of gauss_jackson (measured: docs/models/integrators.md).
+pub const GAUSS_JACKSON_DEFAULT_ORDER: usize = 10;
 
 /// Per-component absolute tolerances of DOP853 from the contract's `atol` (read as metres):
 /// velocity scaled by 1e-3 1/s (orbital rate), quaternion by 1e-7 1/m (1 m at ~7000 km),
@@ -610,6 +622,53 @@ impl Simulation {
                     stepper: None,
                 }
             }
+            IntegratorMethod::GaussJackson => {
+                let dt = ic.step_s;
+                let per_log = (cfg.log_interval_s / dt).round();
+                if !positive(dt)
+                    || per_log < 1.0
+                    || (per_log * dt - cfg.log_interval_s).abs() > 1e-12 * cfg.log_interval_s
+                {
+                    return Err(invalid(
+                        cfg,
+                        "integrator.step_s",
+                        format!(
+                            "gauss_jackson needs a positive step dividing the log interval {} s \
+                             (log times are step points), got {dt}",
+                            cfg.log_interval_s
+                        ),
+                    ));
+                }
+                if !positive(ic.rtol) || !positive(ic.atol) {
+                    return Err(invalid(
+                        cfg,
+                        "integrator.rtol",
+                        "gauss_jackson's DOP853 self-starter needs positive rtol and atol",
+                    ));
+                }
+                let order = ic.order.unwrap_or(GAUSS_JACKSON_DEFAULT_ORDER);
+                dyncomp_dynamics::MultistepCoefficients::new(order)
+                    .map_err(|e| invalid_from(cfg, "integrator.order", e))?;
+                Propagator::GaussJackson {
+                    settings: MultistepSettings::<13> {
+                        order,
+                        h: dt,
+                        n_second: 3,
+                        mode: CorrectorMode::Pece,
+                        starter: Dop853Settings::<13> {
+                            rtol: ic.rtol,
+                            atol: ic.atol,
+                            h_init: dt,
+                            h_max: dt,
+                            max_steps: 50_000_000,
+                            atol_vec: Some(dop853_atol(ic.atol)),
+                        },
+                    },
+                    bounds,
+                    seg: 0,
+                    stepper: None,
+                }
+            }
         };
         Ok((prop, restarts))
     }
@@ -707,6 +766,7 @@ impl Simulation {
         match self.prop {
             Propagator::Rk4 { .. } => self.advance_rk4(t_s)?,
             Propagator::Dop853 { .. } => self.advance_dop853(t_s)?,
+            Propagator::GaussJackson { .. } => self.advance_gauss_jackson(t_s)?,
         }
         if !self.y.iter().all(|x| x.is_finite()) {
             return Err(self.fail(self.t, StepFailure::NonFinite));
@@ -866,6 +926,89 @@ impl Simulation {
         }
     }
 
+    fn advance_gauss_jackson(&mut self, t_s: f64) -> Result<(), SimError> {
+        loop {
+            let Propagator::GaussJackson {
+                settings,
+                bounds,
+                seg,
+                stepper,
+            } = &mut self.prop
+            else {
+                unreachable!()
+            };
+            let (a, b) = (bounds[*seg], bounds[*seg + 1]);
+            let last = *seg + 2 == bounds.len();
+            let h = settings.h;
+            let on_grid = ((t_s / h).round() * h - t_s).abs() <= 1e-9 * t_s.abs().max(h);
+            if !on_grid && !bounds.contains(&t_s) {
+                return Err(SimError::Usage {
+                    scenario: self.cfg.id.clone(),
+                    reason: format!(
+                        "advance_to({t_s}): gauss_jackson stops on its step grid ({h} s) or at \
+                         a force switch"
+                    ),
+                });
+            }
+            if stepper.is_none() {
+                if t_s == a || a == b {
+                    return Ok(());
+                }
+                let settings = *settings;
+                let held = self.held_at(a, &self.y)?;
+                let mut failure = None;
+                let dynamics = &mut self.dynamics;
+                let mut sys =
+                    |tt: f64, yy: &State| eval_or_nan(dynamics, &mut failure, tt, yy, &held);
+                let st = Multistep::new(&mut sys, a, &self.y, b, 0.0, &settings);
+                if let Some(f) = failure {
+                    return Err(self.fail(a, f));
+                }
+                let st = st.map_err(|e| self.fail(a, e))?;
+                let Propagator::GaussJackson { stepper, .. } = &mut self.prop else {
+                    unreachable!()
+                };
+                *stepper = Some((st, held));
+                continue;
+            }
+            let (st, held) = stepper.as_mut().expect("stepper started");
+            let mut failure = None;
+            let dynamics = &mut self.dynamics;
+            let mut sys = |tt: f64, yy: &State| eval_or_nan(dynamics, &mut failure, tt, yy, held);
+            let inside = t_s < b || (last && t_s <= b);
+            let res = st.advance_to(&mut sys, if inside { t_s } else { b });
+            let t_fail = st.t();
+            if let Some(f) = failure {
+                return Err(self.fail(t_fail, f));
+            }
+            let y = *st.y();
+            res.map_err(|e| self.fail(t_fail, e))?;
+            if inside {
+                self.t = t_s;
+                self.y = y;
+                if last && t_s == b {
+                    self.refresh_if_due(b);
+                }
+                return Ok(());
+            }
+            let Propagator::GaussJackson { seg, stepper, .. } = &mut self.prop else {
+                unreachable!()
+            };
+            let (st, _) = stepper.take().expect("stepper started");
+            let s = st.stats();
+            self.stats.steps += s.steps + s.starter_steps;
+            self.stats.rejected_steps += s.starter_rejected;
+            *seg += 1;
+            self.t = b;
+            self.y = y;
+            normalise_q(&mut self.y);
+            self.refresh_if_due(b);
+            if t_s == b {
+                return Ok(());
+            }
+        }
+    }
+
     /// Under the refresh policy, refresh the Earth orientation at `t` when `t` is a multiple
     /// of the interval (adaptive integrator: `t` is a segment bound).
     fn refresh_if_due(&mut self, t: f64) {
@@ -1004,6 +1147,15 @@ impl Simulation {
             s.steps += st.steps;
             s.rejected_steps += st.rejected;
         }
+        if let Propagator::GaussJackson {
+            stepper: Some((st, _)),
+            ..
+        } = &self.prop
+        {
+            let st = st.stats();
+            s.steps += st.steps + st.starter_steps;
+            s.rejected_steps += st.starter_rejected;
+        }
         s.derivative_evaluations = self.dynamics.evaluations;
         s
     }
@@ -1066,6 +1218,22 @@ impl Simulation {
                     "{}: classical RK4, fixed step {} s, {qn}",
                     cfg.integrator.method.name(),
                     cfg.integrator.step_s
+                ),
+                IntegratorMethod::GaussJackson => format!(
+                    "gauss_jackson: fixed step {} s, Gauss-Jackson (position) and summed Adams \
+                     (velocity, quaternion, rate) with {} stored derivatives, PECE; self-started \
+                     by dop853 (rtol {:e}, atol {:e} m) at t = 0 and every wrench switch{}, {qn}",
+                    cfg.integrator.step_s,
+                    cfg.integrator
+                        .order
+                        .unwrap_or(GAUSS_JACKSON_DEFAULT_ORDER),
+                    cfg.integrator.rtol,
+                    cfg.integrator.atol,
+                    if matches!(pol.earth_orientation, EarthOrientationPolicy::Refresh { .. }) {
+                        " and Earth-orientation refresh"
+                    } else {
+                        ""
+                    }
                 ),
                 IntegratorMethod::Dop853 => {
                     format!(

@@ -42,6 +42,18 @@ INTEGRATORS: dict[str, dict[str, Any]] = {
     "reference": {"method": "dop853", "step_s": 60.0, "rtol": 1e-14, "atol": 1e-9},
     "reference-parity": {"method": "rk4_parity", "step_s": 0.03125, "rtol": 1e-14, "atol": 1e-9},
 }
+#: the engine's fixed-step multistep method (Gauss-Jackson / summed Adams, PECE), allowed for
+#: any mode's integrator (put it in place of ``INTEGRATORS[mode]``); step_s divides the log
+#: interval, rtol/atol are its DOP853 self-starter's (docs/models/integrators.md)
+GAUSS_JACKSON: dict[str, Any] = {
+    "method": "gauss_jackson",
+    "step_s": 30.0,
+    "rtol": 1e-15,
+    "atol": 1e-11,
+    "order": 12,
+}
+#: integrator methods the engine accepts (config.rs ``IntegratorMethod``)
+METHODS = ("rk4_parity", "rk4", "dop853", "gauss_jackson")
 
 #: named sets of evaluation policies of the engine (config.rs ``PolicyPreset``)
 POLICY_PRESETS = ("jeod_parity", "exact")
