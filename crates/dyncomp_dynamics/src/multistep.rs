@@ -189,12 +189,44 @@ pub struct Multistep<const N: usize> {
     y: [f64; N],
     /// Stored derivatives, newest first (q + 1 during start-up, q afterwards used).
     hist: Vec<[f64; N]>,
+    /// First and second sums, each as a high part and its rounding remainder (compensated
+    /// summation: the rounding of `S1` would otherwise grow into the position as n^1.5).
     s1: [f64; N],
+    s1_lo: [f64; N],
     s2: [f64; N],
+    s2_lo: [f64; N],
     phase: Phase<N>,
     stats: MultistepStats,
     /// Evaluations of finished DOP853 phases.
     dop_evals: u64,
+}
+
+/// Error-free sum: `a + b = s + e` exactly (Knuth's TwoSum).
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// Compensated sums after adding `f`: `S1 += f`, `S2 += S1` (each a (high, low) pair).
+#[allow(clippy::type_complexity)]
+fn add_sums<const N: usize>(
+    (s1, s1_lo, s2, s2_lo): ([f64; N], [f64; N], [f64; N], [f64; N]),
+    f: &[f64; N],
+    n2: usize,
+) -> ([f64; N], [f64; N], [f64; N], [f64; N]) {
+    let (mut a, mut al, mut b, mut bl) = (s1, s1_lo, s2, s2_lo);
+    for i in n2..N {
+        let (x, e) = two_sum(a[i], f[i]);
+        a[i] = x;
+        al[i] += e;
+    }
+    for j in n2..2 * n2 {
+        let (x, e) = two_sum(b[j], a[j]);
+        b[j] = x;
+        bl[j] += e + al[j];
+    }
+    (a, al, b, bl)
 }
 
 fn check_finite<const N: usize>(t: f64, f: &[f64; N]) -> Result<(), DynamicsError> {
@@ -249,7 +281,9 @@ impl<const N: usize> Multistep<N> {
             y: *y0,
             hist: Vec::with_capacity(settings.order + 1),
             s1: [0.0; N],
+            s1_lo: [0.0; N],
             s2: [0.0; N],
+            s2_lo: [0.0; N],
             phase: Phase::Starting(Box::new(dop)),
             stats: MultistepStats::default(),
             dop_evals: 0,
@@ -408,33 +442,30 @@ impl<const N: usize> Multistep<N> {
         let mut yp = [0.0; N];
         for i in n2..N {
             let fsum: f64 = c.pred1.iter().zip(&self.hist).map(|(w, f)| w * f[i]).sum();
-            yp[i] = h * (self.s1[i] + fsum);
+            yp[i] = h * (self.s1[i] + (self.s1_lo[i] + fsum));
         }
         for i in 0..n2 {
             let j = n2 + i;
             let asum: f64 = c.pred2.iter().zip(&self.hist).map(|(w, f)| w * f[j]).sum();
-            yp[i] = h * h * (self.s2[j] + c.pred2_s1 * self.s1[j] + asum);
+            let s1 = self.s1[j] + self.s1_lo[j];
+            yp[i] = h * h * (self.s2[j] + (self.s2_lo[j] + c.pred2_s1 * s1 + asum));
         }
         self.stats.evaluations += 1;
         let fp = sys.deriv(t1, &yp);
         check_finite(t1, &fp)?;
-        let mut s1 = [0.0; N];
-        let mut s2 = [0.0; N];
-        for i in n2..N {
-            s1[i] = self.s1[i] + fp[i];
-        }
-        for j in n2..2 * n2 {
-            s2[j] = self.s2[j] + s1[j];
-        }
+        let old_sums = (self.s1, self.s1_lo, self.s2, self.s2_lo);
+        let mut sums = add_sums(old_sums, &fp, n2);
+        let (s1, s1_lo, s2, s2_lo) = &sums;
         let mut yc = [0.0; N];
         for i in n2..N {
             let old: f64 = c.corr1[1..].iter().zip(&self.hist).map(|(w, f)| w * f[i]).sum();
-            yc[i] = h * (s1[i] + c.corr1[0] * fp[i] + old);
+            yc[i] = h * (s1[i] + (s1_lo[i] + c.corr1[0] * fp[i] + old));
         }
         for i in 0..n2 {
             let j = n2 + i;
             let old: f64 = c.corr2[1..].iter().zip(&self.hist).map(|(w, f)| w * f[j]).sum();
-            yc[i] = h * h * (s2[j] + c.corr2_s1 * s1[j] + c.corr2[0] * fp[j] + old);
+            let s1j = s1[j] + s1_lo[j];
+            yc[i] = h * h * (s2[j] + (s2_lo[j] + c.corr2_s1 * s1j + c.corr2[0] * fp[j] + old));
         }
         let f1 = match self.settings.mode {
             CorrectorMode::Pec => fp,
@@ -442,17 +473,11 @@ impl<const N: usize> Multistep<N> {
                 self.stats.evaluations += 1;
                 let f1 = sys.deriv(t1, &yc);
                 check_finite(t1, &f1)?;
-                for i in n2..N {
-                    s1[i] = self.s1[i] + f1[i];
-                }
-                for j in n2..2 * n2 {
-                    s2[j] = self.s2[j] + s1[j];
-                }
+                sums = add_sums(old_sums, &f1, n2);
                 f1
             }
         };
-        self.s1 = s1;
-        self.s2 = s2;
+        (self.s1, self.s1_lo, self.s2, self.s2_lo) = sums;
         self.hist.rotate_right(1);
         self.hist[0] = f1;
         debug_assert_eq!(self.hist.len(), q);

@@ -329,3 +329,4 @@ fn off_grid_segment_end_and_short_segments() {
     assert!(MultistepCoefficients::new(1).is_err() && MultistepCoefficients::new(17).is_err());
 }
 
+
