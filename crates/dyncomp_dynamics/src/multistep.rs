@@ -73,9 +73,7 @@ fn ordinate_weights(diff_coefs: &[f64]) -> Vec<f64> {
     (0..d)
         .map(|i| {
             let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
-            (i..d)
-                .map(|j| diff_coefs[j] * sign * binomial(j, i))
-                .sum()
+            (i..d).map(|j| diff_coefs[j] * sign * binomial(j, i)).sum()
         })
         .collect()
 }
@@ -260,7 +258,7 @@ impl<const N: usize> Multistep<N> {
                 settings.n_second
             )));
         }
-        if !(t_end > t0) {
+        if t_end.partial_cmp(&t0) != Some(std::cmp::Ordering::Greater) {
             return Err(DynamicsError::InvalidInput(format!(
                 "multistep integrates forward: need t_end > t0, got t0 = {t0}, t_end = {t_end}"
             )));
@@ -406,7 +404,8 @@ impl<const N: usize> Multistep<N> {
                 }
                 Phase::Running => {
                     // Off-grid segment end: DOP853 from here.
-                    let dop = Dop853::new(sys, self.t, &self.y, self.t_end, &self.settings.starter)?;
+                    let dop =
+                        Dop853::new(sys, self.t, &self.y, self.t_end, &self.settings.starter)?;
                     self.phase = Phase::Tail(Box::new(dop));
                 }
                 Phase::Tail(d) => {
@@ -458,12 +457,20 @@ impl<const N: usize> Multistep<N> {
         let (s1, s1_lo, s2, s2_lo) = &sums;
         let mut yc = [0.0; N];
         for i in n2..N {
-            let old: f64 = c.corr1[1..].iter().zip(&self.hist).map(|(w, f)| w * f[i]).sum();
+            let old: f64 = c.corr1[1..]
+                .iter()
+                .zip(&self.hist)
+                .map(|(w, f)| w * f[i])
+                .sum();
             yc[i] = h * (s1[i] + (s1_lo[i] + c.corr1[0] * fp[i] + old));
         }
         for i in 0..n2 {
             let j = n2 + i;
-            let old: f64 = c.corr2[1..].iter().zip(&self.hist).map(|(w, f)| w * f[j]).sum();
+            let old: f64 = c.corr2[1..]
+                .iter()
+                .zip(&self.hist)
+                .map(|(w, f)| w * f[j])
+                .sum();
             let s1j = s1[j] + s1_lo[j];
             yc[i] = h * h * (s2[j] + (s2_lo[j] + c.corr2_s1 * s1j + c.corr2[0] * fp[j] + old));
         }

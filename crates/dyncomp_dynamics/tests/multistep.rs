@@ -146,7 +146,10 @@ struct Rotation {
 }
 impl OdeSystem<2> for Rotation {
     fn deriv(&mut self, _t: f64, y: &[f64; 2]) -> [f64; 2] {
-        [-self.d * y[0] - self.w * y[1], self.w * y[0] - self.d * y[1]]
+        [
+            -self.d * y[0] - self.w * y[1],
+            self.w * y[0] - self.d * y[1],
+        ]
     }
 }
 
@@ -154,11 +157,17 @@ fn oscillator_error(order: usize, h: f64, mode: CorrectorMode) -> (f64, u64) {
     let w = 2.0 * std::f64::consts::PI / 100.0; // period 100 s, 20 periods
     let st = settings::<2>(order, h, 1, mode);
     let mut err: f64 = 0.0;
-    let ev = run(&mut Oscillator { w2: w * w }, [1.0, 0.0], 2000.0, &st, |t, y| {
-        err = err
-            .max((y[0] - (w * t).cos()).abs())
-            .max((y[1] + w * (w * t).sin()).abs() / w);
-    });
+    let ev = run(
+        &mut Oscillator { w2: w * w },
+        [1.0, 0.0],
+        2000.0,
+        &st,
+        |t, y| {
+            err = err
+                .max((y[0] - (w * t).cos()).abs())
+                .max((y[1] + w * (w * t).sin()).abs() / w);
+        },
+    );
     (err, ev)
 }
 
@@ -328,5 +337,3 @@ fn off_grid_segment_end_and_short_segments() {
     assert!(e.to_string().contains("grid"));
     assert!(MultistepCoefficients::new(1).is_err() && MultistepCoefficients::new(17).is_err());
 }
-
-

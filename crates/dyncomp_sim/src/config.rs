@@ -370,7 +370,7 @@ pub struct IntegratorConfig {
     /// Relative and absolute tolerance (dop853; gauss_jackson's DOP853 self-starter).
     pub rtol: f64,
     pub atol: f64,
-    /// Stored derivatives of gauss_jackson (2..=16; absent: 10). Not used by other methods.
+    /// Stored derivatives of gauss_jackson (2..=16; absent: 8). Not used by other methods.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub order: Option<usize>,
 }

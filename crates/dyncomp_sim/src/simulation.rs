@@ -280,7 +280,7 @@ enum Propagator {
 }
 
 /// Default number of stored derivatives of gauss_jackson (measured: docs/models/integrators.md).
-pub const GAUSS_JACKSON_DEFAULT_ORDER: usize = 10;
+pub const GAUSS_JACKSON_DEFAULT_ORDER: usize = 8;
 
 /// Per-component absolute tolerances of DOP853 from the contract's `atol` (read as metres):
 /// velocity scaled by 1e-3 1/s (orbital rate), quaternion by 1e-7 1/m (1 m at ~7000 km),
@@ -1224,12 +1224,13 @@ impl Simulation {
                      (velocity, quaternion, rate) with {} stored derivatives, PECE; self-started \
                      by dop853 (rtol {:e}, atol {:e} m) at t = 0 and every wrench switch{}, {qn}",
                     cfg.integrator.step_s,
-                    cfg.integrator
-                        .order
-                        .unwrap_or(GAUSS_JACKSON_DEFAULT_ORDER),
+                    cfg.integrator.order.unwrap_or(GAUSS_JACKSON_DEFAULT_ORDER),
                     cfg.integrator.rtol,
                     cfg.integrator.atol,
-                    if matches!(pol.earth_orientation, EarthOrientationPolicy::Refresh { .. }) {
+                    if matches!(
+                        pol.earth_orientation,
+                        EarthOrientationPolicy::Refresh { .. }
+                    ) {
                         " and Earth-orientation refresh"
                     } else {
                         ""

@@ -50,7 +50,7 @@ GAUSS_JACKSON: dict[str, Any] = {
     "step_s": 30.0,
     "rtol": 1e-15,
     "atol": 1e-11,
-    "order": 12,
+    "order": 8,
 }
 #: integrator methods the engine accepts (config.rs ``IntegratorMethod``)
 METHODS = ("rk4_parity", "rk4", "dop853", "gauss_jackson")
