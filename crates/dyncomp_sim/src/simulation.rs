@@ -852,16 +852,8 @@ impl Simulation {
                     return Ok(()); // at the segment start (or zero duration): nothing to do
                 }
                 let settings = *settings;
-                let held = self.held_at(a, &self.y)?;
-                let mut failure = None;
-                let dynamics = &mut self.dynamics;
-                let mut sys =
-                    |tt: f64, yy: &State| eval_or_nan(dynamics, &mut failure, tt, yy, &held);
-                let st = Dop853::new(&mut sys, a, &self.y, b, &settings);
-                if let Some(f) = failure {
-                    return Err(self.fail(a, f));
-                }
-                let st = st.map_err(|e| self.fail(a, e))?;
+                let (st, held) =
+                    self.start_segment(a, |mut sys, y| Dop853::new(&mut sys, a, y, b, &settings))?;
                 let Propagator::Dop853 { stepper, .. } = &mut self.prop else {
                     unreachable!()
                 };
@@ -916,14 +908,39 @@ impl Simulation {
             self.stats.steps += s.steps;
             self.stats.rejected_steps += s.rejected;
             *seg += 1;
-            self.t = b;
-            self.y = y;
-            normalise_q(&mut self.y);
-            self.refresh_if_due(b);
+            self.end_segment(b, y);
             if t_s == b {
                 return Ok(());
             }
         }
+    }
+
+    /// Start an integrator for the segment from `a` with the segment's held inputs; a model
+    /// failure during its first evaluations is reported at `a`.
+    fn start_segment<T, E: Into<StepFailure>>(
+        &mut self,
+        a: f64,
+        make: impl FnOnce(&mut dyn FnMut(f64, &State) -> State, &State) -> Result<T, E>,
+    ) -> Result<(T, Held), SimError> {
+        let held = self.held_at(a, &self.y)?;
+        let mut failure = None;
+        let dynamics = &mut self.dynamics;
+        let mut sys = |tt: f64, yy: &State| eval_or_nan(dynamics, &mut failure, tt, yy, &held);
+        let st = make(&mut sys, &self.y);
+        if let Some(f) = failure {
+            return Err(self.fail(a, f));
+        }
+        let st = st.map_err(|e| self.fail(a, e))?;
+        Ok((st, held))
+    }
+
+    /// A segment ended at `b` with state `y`: restart there (quaternion normalised, Earth
+    /// orientation refreshed when `b` is a refresh time).
+    fn end_segment(&mut self, b: f64, y: State) {
+        self.t = b;
+        self.y = y;
+        normalise_q(&mut self.y);
+        self.refresh_if_due(b);
     }
 
     fn advance_gauss_jackson(&mut self, t_s: f64) -> Result<(), SimError> {
@@ -955,16 +972,9 @@ impl Simulation {
                     return Ok(());
                 }
                 let settings = *settings;
-                let held = self.held_at(a, &self.y)?;
-                let mut failure = None;
-                let dynamics = &mut self.dynamics;
-                let mut sys =
-                    |tt: f64, yy: &State| eval_or_nan(dynamics, &mut failure, tt, yy, &held);
-                let st = Multistep::new(&mut sys, a, &self.y, b, 0.0, &settings);
-                if let Some(f) = failure {
-                    return Err(self.fail(a, f));
-                }
-                let st = st.map_err(|e| self.fail(a, e))?;
+                let (st, held) = self.start_segment(a, |mut sys, y| {
+                    Multistep::new(&mut sys, a, y, b, 0.0, &settings)
+                })?;
                 let Propagator::GaussJackson { stepper, .. } = &mut self.prop else {
                     unreachable!()
                 };
@@ -999,10 +1009,7 @@ impl Simulation {
             self.stats.steps += s.steps + s.starter_steps;
             self.stats.rejected_steps += s.starter_rejected;
             *seg += 1;
-            self.t = b;
-            self.y = y;
-            normalise_q(&mut self.y);
-            self.refresh_if_due(b);
+            self.end_segment(b, y);
             if t_s == b {
                 return Ok(());
             }

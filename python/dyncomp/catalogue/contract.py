@@ -66,6 +66,12 @@ POLICY_VALUES: dict[str, tuple[str, ...]] = {
 }
 
 
+def gauss_jackson_step(log_interval_s: float, target_s: float) -> float:
+    """The largest step <= ``target_s`` that divides ``log_interval_s`` (gauss_jackson's log
+    times are step points)."""
+    return log_interval_s / math.ceil(log_interval_s / target_s - 1e-9)
+
+
 def integrator(mode: str) -> dict[str, Any]:
     """The integrator settings of ``mode``; ``DyncompInputError`` naming the allowed modes."""
     if mode not in INTEGRATORS:
@@ -246,6 +252,8 @@ def to_contract(
     (:data:`POLICY_PRESETS`) or explicit evaluation policies; None: the engine's default for
     the mode's integrator (no ``policies`` key)."""
     integ = integrator(mode)
+    if integ["method"] == "gauss_jackson":
+        integ["step_s"] = gauss_jackson_step(r.logging.log_interval_s, integ["step_s"])
     g, tb, lf = r.gravity, r.third_bodies, data.gravity
     field = None
     if g.degree > 0:
