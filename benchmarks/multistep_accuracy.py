@@ -19,7 +19,7 @@ import numpy as np
 
 from dyncomp import _core
 from dyncomp.catalogue import load_scenario, scenario_ids
-from dyncomp.catalogue.contract import GAUSS_JACKSON
+from dyncomp.catalogue.contract import GAUSS_JACKSON, gauss_jackson_step
 
 
 def _cols(out: dict, names: list[str]) -> np.ndarray:
@@ -79,9 +79,7 @@ def main(argv: list[str] | None = None) -> int:
         tight["integrator"].update(rtol=1e-15, atol=1e-11)
         conv = _core.run_scenario(json.dumps(tight))
         gj = copy.deepcopy(cfg)
-        step = args.step
-        if cfg["log_interval_s"] % step != 0:
-            step = cfg["log_interval_s"] / max(1, round(cfg["log_interval_s"] / step))
+        step = gauss_jackson_step(cfg["log_interval_s"], args.step)
         gj["integrator"] = dict(
             GAUSS_JACKSON, step_s=step, order=args.order, rtol=args.rtol, atol=args.atol
         )
