@@ -152,7 +152,7 @@ pub struct MultistepSettings<const N: usize> {
 
 #[derive(Debug, Clone)]
 enum Phase<const N: usize> {
-    /// DOP853 collects the start-up points (`k` grid points collected).
+    /// DOP853 collects the q + 1 start-up points on the grid.
     Starting(Box<Dop853<N>>),
     /// Multistep steps on the grid.
     Running,
