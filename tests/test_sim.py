@@ -339,7 +339,7 @@ def test_available_models_and_output_keys():
     assert "point_mass_gravity" in models and "rotation" in models
     out = run(typical(duration_s=120.0))
     assert set(out) == {"columns", "constants_start", "constants_end", "models", "stats"}
-    assert out["columns"]["t_s"] == [0.0, 60.0, 120.0]
+    assert out["columns"]["t_s"].tolist() == [0.0, 60.0, 120.0]
     c = out["constants_start"]
     assert c["mu_earth_m3ps2"] == MU and out["constants_end"] == c
     # r_pol and e^2 from the ellipsoid (SCENARIOS.md sec. 4 values).
@@ -592,13 +592,13 @@ def test_inconsistent_settings_are_refused():
 def test_zero_duration_and_wrench_rows(method):
     """duration 0 logs the t = 0 row; a wrench on [60, 90) shows at the 60-s row, not at 120 s."""
     out = run(typical(duration_s=0.0, method=method))
-    assert out["columns"]["t_s"] == [0.0]
+    assert out["columns"]["t_s"].tolist() == [0.0]
     cfg = typical(duration_s=120.0, method=method)
     cfg["wrenches"] = [wrench("a", [100.0, 0, 0], [0, 0, 1.0], 60.0, 90.0)]
     c = run(cfg)["columns"]
     print(method, "f_ext_x rows", c["f_ext_struct_x_N"], "tau_ext_z rows", c["tau_ext_struct_z_Nm"])
-    assert c["f_ext_struct_x_N"] == [0.0, 100.0, 0.0]
-    assert c["tau_ext_struct_z_Nm"] == [0.0, 1.0, 0.0]
+    assert c["f_ext_struct_x_N"].tolist() == [0.0, 100.0, 0.0]
+    assert c["tau_ext_struct_z_Nm"].tolist() == [0.0, 1.0, 0.0]
     # a_nongrav at 60 s: 100 N / 4e5 kg.
     ng = np.linalg.norm(col3({"columns": c}, "a_nongrav_j2000", "_mps2")[1])
     assert abs(ng - 100.0 / 400000.0) <= 1e-18

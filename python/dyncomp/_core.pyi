@@ -27,7 +27,9 @@ class DyncompRunError(DyncompError):
 # ------------------------------------------------------------------------------ sim.rs
 def run_scenario(config_json: str, profile: bool = False) -> dict[str, Any]:
     """Run a resolved contract (JSON); {"columns", "constants_start", "constants_end",
-    "models", "stats"}."""
+    "models", "stats"}. "columns" is {name: 1-D float64 numpy.ndarray} (writeable views of
+    one buffer, the engine's values bit for bit); with profile=True "stats" also has the
+    per-model times and calls and the phases time_{parse, setup, finish, convert}_s."""
 
 def available_models() -> list[str]: ...
 def contract_schema() -> str:

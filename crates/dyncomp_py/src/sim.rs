@@ -4,7 +4,8 @@
 use std::sync::Mutex;
 
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::sync::GILOnceCell;
+use pyo3::types::{PyByteArray, PyDict, PySlice};
 
 use dyncomp_sim::{ScenarioConfig, SimError};
 
@@ -23,11 +24,47 @@ fn sim_err(e: SimError) -> PyErr {
     }
 }
 
+/// The log columns as {name: 1-D float64 NumPy array}: every value is copied once into one
+/// `bytearray` (native byte order) viewed by `numpy.frombuffer`, and each column is a
+/// contiguous, writeable slice of it (the same bits as the engine's `f64`s; ~60x cheaper than
+/// Python lists of floats for a 481-row, 119-column log).
+fn columns_to_numpy<'py>(
+    py: Python<'py>,
+    columns: &[(String, Vec<f64>)],
+) -> PyResult<Bound<'py, PyDict>> {
+    static FROMBUFFER: GILOnceCell<Py<PyAny>> = GILOnceCell::new();
+    let frombuffer = FROMBUFFER.get_or_try_init(py, || {
+        py.import("numpy")?.getattr("frombuffer").map(Bound::unbind)
+    })?;
+    const W: usize = std::mem::size_of::<f64>();
+    let n: usize = columns.iter().map(|(_, v)| v.len()).sum();
+    let block = PyByteArray::new_with(py, n * W, |buf| {
+        let values = columns.iter().flat_map(|(_, v)| v.iter());
+        for (dst, x) in buf.chunks_exact_mut(W).zip(values) {
+            dst.copy_from_slice(&x.to_ne_bytes());
+        }
+        Ok(())
+    })?;
+    let all = frombuffer.bind(py).call1((block, "float64"))?;
+    let cols = PyDict::new(py);
+    let mut start = 0;
+    for (name, v) in columns {
+        let stop = start + v.len();
+        let slice = PySlice::new(py, start as isize, stop as isize, 1);
+        cols.set_item(name, all.get_item(slice)?)?;
+        start = stop;
+    }
+    Ok(cols)
+}
+
 /// Run a resolved scenario (JSON of `dyncomp_sim::config::ScenarioConfig`) and return
-/// {"columns", "constants_start", "constants_end", "models", "stats"}. With `profile=True`,
-/// "stats" also holds per-model wall times `time_<model>_s` and call counts `calls_<model>`
-/// (models: gravity, ephemeris, atmosphere, earth_orientation; `time_rest_s` is the rest,
-/// `time_total_s` the whole run, `time_log_s` the part spent forming log rows).
+/// {"columns", "constants_start", "constants_end", "models", "stats"}; "columns" maps each
+/// column name to a 1-D float64 NumPy array. With `profile=True`, "stats" also holds per-model
+/// wall times `time_<model>_s` and call counts `calls_<model>` (models: gravity, ephemeris,
+/// atmosphere, earth_orientation; `time_rest_s` is the rest, `time_total_s` the integration
+/// and log rows, `time_log_s` the part spent forming log rows) and the engine call's phases:
+/// `time_parse_s` (the contract JSON), `time_setup_s` (`Simulation::new`), `time_finish_s`
+/// and `time_convert_s` (the output to Python objects).
 #[pyfunction]
 #[pyo3(signature = (config_json, profile = false))]
 fn run_scenario<'py>(
@@ -35,18 +72,17 @@ fn run_scenario<'py>(
     config_json: &str,
     profile: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let t_parse = std::time::Instant::now();
     let cfg = parse_config(config_json)?;
+    let parse_s = t_parse.elapsed().as_secs_f64();
     let t0 = std::time::Instant::now();
     let out = py
         .allow_threads(|| dyncomp_sim::run_profiled(&cfg, profile))
         .map_err(sim_err)?;
     let wall = t0.elapsed().as_secs_f64();
+    let t_convert = std::time::Instant::now();
     let d = PyDict::new(py);
-    let cols = PyDict::new(py);
-    for (name, v) in &out.columns {
-        cols.set_item(name, v.clone())?;
-    }
-    d.set_item("columns", cols)?;
+    d.set_item("columns", columns_to_numpy(py, &out.columns)?)?;
     for (key, list) in [
         ("constants_start", &out.constants_start),
         ("constants_end", &out.constants_end),
@@ -62,10 +98,15 @@ fn run_scenario<'py>(
         m.set_item(k, v)?;
     }
     d.set_item("models", m)?;
+    let convert_s = t_convert.elapsed().as_secs_f64();
     let s = stats_dict(py, &out.stats)?;
     s.set_item("wall_time_s", wall)?;
     if let Some(p) = &out.stats.profile {
         for (k, v) in [
+            ("time_parse_s", parse_s),
+            ("time_setup_s", p.setup_s),
+            ("time_finish_s", (wall - p.setup_s - p.total_s).max(0.0)),
+            ("time_convert_s", convert_s),
             ("time_total_s", p.total_s),
             ("time_gravity_s", p.gravity_s),
             ("time_ephemeris_s", p.ephemeris_s),

@@ -277,7 +277,36 @@ impl Environment {
         };
         let t0 = self.prof.start();
         let r_ecef = mat_vec(t_j2000_to_ecef, r_j2000);
-        let (lat, lon, alt) = geodetic_from_ecef(r_ecef, self.r_eq_m, self.flattening_inv);
+        let geodetic = geodetic_from_ecef(r_ecef, self.r_eq_m, self.flattening_inv);
+        let out = self.met_geodetic_untimed(m, t_s, geodetic, extrapolate);
+        self.prof.stop(t0, Slot::Atmosphere);
+        out
+    }
+
+    /// [`Environment::met_in_frame`] with the geodetic (lat, lon [rad], alt [m]) of the vehicle
+    /// already formed from the same Earth-fixed position (a log row's): the same result.
+    pub fn met_at_geodetic(
+        &self,
+        t_s: f64,
+        geodetic: (f64, f64, f64),
+        extrapolate: bool,
+    ) -> Result<MetOutput, ModelError> {
+        let Some(m) = &self.met else {
+            return Err(ModelError::NoAtmosphere);
+        };
+        let t0 = self.prof.start();
+        let out = self.met_geodetic_untimed(m, t_s, geodetic, extrapolate);
+        self.prof.stop(t0, Slot::Atmosphere);
+        out
+    }
+
+    fn met_geodetic_untimed(
+        &self,
+        m: &MetSettings,
+        t_s: f64,
+        (lat, lon, alt): (f64, f64, f64),
+        extrapolate: bool,
+    ) -> Result<MetOutput, ModelError> {
         let inp = MetInputs {
             alt_geodetic_m: alt,
             lat_geodetic_rad: lat,
@@ -291,10 +320,7 @@ impl Environment {
             extrapolate_above_top: extrapolate,
             ..MetOptions::default()
         };
-        let out =
-            met_atmosphere_with(&inp, opt).map_err(|source| ModelError::Atmosphere { t_s, source });
-        self.prof.stop(t0, Slot::Atmosphere);
-        out
+        met_atmosphere_with(&inp, opt).map_err(|source| ModelError::Atmosphere { t_s, source })
     }
 
     /// Geocentric Sun and Moon from DE405 at TT (JEOD's ephemeris time argument).

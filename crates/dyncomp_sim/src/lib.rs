@@ -29,6 +29,10 @@ pub use simulation::{run, run_profiled, Simulation};
 /// Read the contract from JSON; an error names the path of the offending key
 /// (e.g. `integrator.method`).
 pub fn parse_contract(json: &str) -> Result<ScenarioConfig, SimError> {
+    // The plain parser first (~3x faster); only a bad contract is read again to find the key.
+    if let Ok(cfg) = serde_json::from_str(json) {
+        return Ok(cfg);
+    }
     let de = &mut serde_json::Deserializer::from_str(json);
     serde_path_to_error::deserialize(de).map_err(|e| SimError::Contract {
         path: e.path().to_string(),
@@ -168,6 +172,8 @@ pub struct RunStats {
 /// log bookkeeping). Reading the clock costs ~25 ns a call, included in the figures.
 #[derive(Debug, Clone, Default)]
 pub struct ModelProfile {
+    /// `Simulation::new` (contract checks, environment, models, propagator).
+    pub setup_s: f64,
     /// Whole run after setup (integration and log rows).
     pub total_s: f64,
     /// Earth field, third-body formulas, gravity gradient.

@@ -6,10 +6,9 @@
 use dyncomp_dynamics::{
     quat_from_transform, quat_normalize, quat_to_transform, rk4_step, Dop853, Dop853Settings,
 };
-use dyncomp_ephem::De405;
 use dyncomp_frames::{
     check_ellipsoid, euler_to_matrix, geodetic_from_ecef, lvlh_from_rv, matrix_to_euler,
-    EulerSequence, NutationFit, ParityEarthOrientation,
+    EulerSequence, ParityEarthOrientation,
 };
 use dyncomp_gravity::SphericalHarmonics;
 use dyncomp_math::{inverse, mat_mul, mat_vec, transpose, Mat3, Vec3, ZERO3};
@@ -36,29 +35,42 @@ struct Log {
     cols: Vec<(String, Vec<f64>)>,
     row: usize,
     k: usize,
+    /// Rows expected (the log times): each column is allocated for them at the first row.
+    rows_hint: usize,
 }
 
 impl Log {
+    fn with_rows(rows_hint: usize) -> Self {
+        Self {
+            rows_hint,
+            ..Self::default()
+        }
+    }
     fn start_row(&mut self) {
         self.k = 0;
     }
     /// Append `x` to the next column; the name is formed only for the first row.
+    #[inline]
     fn put_fmt(&mut self, name: impl FnOnce() -> String, x: f64) {
         if self.row == 0 {
-            self.cols.push((name(), Vec::new()));
+            self.cols
+                .push((name(), Vec::with_capacity(self.rows_hint.max(1))));
         }
         self.cols[self.k].1.push(x);
         self.k += 1;
     }
+    #[inline]
     fn put(&mut self, name: &str, x: f64) {
         debug_assert!(self.row == 0 || self.cols[self.k].0 == name);
         self.put_fmt(|| name.to_string(), x);
     }
+    #[inline]
     fn put3(&mut self, prefix: &str, suffix: &str, v: Vec3) {
         for (i, c) in ["x", "y", "z"].iter().enumerate() {
             self.put_fmt(|| format!("{prefix}_{c}{suffix}"), v[i]);
         }
     }
+    #[inline]
     fn put_mat(&mut self, prefix: &str, m: &Mat3) {
         for i in 0..3 {
             for j in 0..3 {
@@ -147,7 +159,7 @@ fn build_environment(cfg: &ScenarioConfig, pol: &Policies) -> Result<Environment
             // The fit covers the run plus a margin (stage times never leave it; outside it the
             // exact series is used).
             let span_days = cfg.duration_s.max(0.0) / 86400.0 + 0.01;
-            EarthMode::Exact(NutationFit::new(time.jd_tt(0.0), span_days))
+            EarthMode::Exact(crate::cache::nutation_fit(time.jd_tt(0.0), span_days))
         }
     };
     check_ellipsoid(cfg.earth.r_eq_m, cfg.earth.flattening_inv)
@@ -155,9 +167,10 @@ fn build_environment(cfg: &ScenarioConfig, pol: &Policies) -> Result<Environment
     let need_ephem = cfg.gravity.sun.enabled || cfg.gravity.moon.enabled;
     let ephem = match &cfg.ephemeris_dir {
         // Only the records covering the run (with a day of margin for stages past the end):
-        // bit-identical to the whole file, and ~0.1 ms instead of tens of ms to load.
+        // bit-identical to the whole file, ~0.1 ms instead of tens of ms to load, and kept per
+        // process for the next run of the same span.
         Some(dir) => Some(
-            De405::from_dir_span(
+            crate::cache::de405_span(
                 dir,
                 time.jd_tt(0.0).jd() - 1.0,
                 time.jd_tt(cfg.duration_s).jd() + 1.0,
@@ -310,6 +323,8 @@ pub struct Simulation {
     log: Log,
     /// Time spent in log rows [s] (profiled runs only).
     log_s: f64,
+    /// Time of `Simulation::new` [s] (set by the batch run).
+    setup_s: f64,
     stats: RunStats,
     started: std::time::Instant,
 }
@@ -487,8 +502,9 @@ impl Simulation {
             t: 0.0,
             y: y0,
             met_extrapolated: None,
-            log: Log::default(),
+            log: Log::with_rows(n_log + 1),
             log_s: 0.0,
+            setup_s: 0.0,
             stats: RunStats::default(),
             started: std::time::Instant::now(),
         })
@@ -959,7 +975,8 @@ impl Simulation {
         log.put("deps_rad", eo.deps);
         log.put("eqeq_rad", eo.eqeq);
         log.put("gast_rad", eo.gast);
-        if let Ok(Some(sm)) = env.sun_moon(t) {
+        // The evaluation above formed (and cached) the Sun and Moon at t: the same values.
+        if let Ok(Some(sm)) = env.sun_moon_deriv(t) {
             log.put3("r_sun_j2000", "_m", sm.r_sun);
             log.put3("r_moon_j2000", "_m", sm.r_moon);
         }
@@ -968,11 +985,10 @@ impl Simulation {
             let (rho, temp) = match held.met_rho_temp.or(aux.met_rho_temp) {
                 Some(rt) => rt,
                 None => {
-                    let m = if self.cfg.drag.enabled {
-                        env.met_at(t, r)
-                    } else {
-                        env.met_logged_only(t, r)
-                    };
+                    // met_at / met_logged_only at (t, r) from this row's geodetic position
+                    // (the same `orientation(t)` and geodetic conversion they would form).
+                    let extrapolate = !self.cfg.drag.enabled;
+                    let m = env.met_at_geodetic(t, (lat, lon, alt), extrapolate);
                     let m = m.map_err(|e| SimError::Integration {
                         scenario: self.cfg.id.clone(),
                         t_s: t,
@@ -1161,6 +1177,7 @@ impl Simulation {
             let total_s = self.started.elapsed().as_secs_f64();
             let (sec, calls) = (env.prof.seconds.get(), env.prof.calls.get());
             stats.profile = Some(ModelProfile {
+                setup_s: self.setup_s,
                 total_s,
                 gravity_s: sec[0],
                 ephemeris_s: sec[1],
@@ -1196,18 +1213,21 @@ pub fn run(cfg: &ScenarioConfig) -> Result<RunOutput, SimError> {
 /// wall times and call counts (the clock is read around every model call, ~25 ns each: a
 /// profiled run is a little slower than [`run`], whose results it reproduces bit for bit).
 pub fn run_profiled(cfg: &ScenarioConfig, profile: bool) -> Result<RunOutput, SimError> {
+    let t_setup = std::time::Instant::now();
     let mut sim = Simulation::with_profile(cfg, profile)?;
     sim.started = std::time::Instant::now();
+    sim.setup_s = (sim.started - t_setup).as_secs_f64();
     for t in sim.log_times() {
         sim.advance_to(t)?;
-        sim.log_row_untimed_profiled()?;
+        sim.record_log_row()?;
     }
     Ok(sim.finish())
 }
 
 impl Simulation {
-    /// [`Simulation::log_row`] without building the returned row (the batch loop).
-    fn log_row_untimed_profiled(&mut self) -> Result<(), SimError> {
+    /// [`Simulation::log_row`] without building the returned row (the batch loop): append the
+    /// log row of the current time to the run's log.
+    pub fn record_log_row(&mut self) -> Result<(), SimError> {
         let t0 = self.dynamics.env.prof.start();
         let res = self.log_row_untimed();
         if let Some(t0) = t0 {
