@@ -10,6 +10,9 @@ scenario of the catalogue in both modes and prints the suite's totals.
     python benchmarks/run.py --scenarios RUN_2 RUN_7D --repeat 5
     python benchmarks/run.py --all --repeat 1 --no-profile
     python benchmarks/run.py --all --dump cfgs   # contract JSON for the Rust example
+
+The fast suite's engine time split into parse / setup / integration / log rows / finish /
+conversion, with the ratio to issue 13's 40 ms target: `benchmarks/suite_engine.py`.
 """
 
 from __future__ import annotations

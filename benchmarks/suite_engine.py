@@ -84,6 +84,7 @@ def main(argv: list[str] | None = None) -> int:
     inf = float("inf")
     py = dict.fromkeys(ids, inf)
     rust = dict.fromkeys(ids, inf)
+    over = dict.fromkeys(ids, inf)  # per call: Python wall - Rust wall
     prof: dict[str, dict[str, float]] = {s: dict.fromkeys(dict(PHASES), inf) for s in ids}
     evals = dict.fromkeys(ids, 0)
     first_py = first_rust = 0.0
@@ -92,6 +93,7 @@ def main(argv: list[str] | None = None) -> int:
             wall, st = timed(cfgs[sid])
             py[sid] = min(py[sid], wall)
             rust[sid] = min(rust[sid], st["wall_time_s"])
+            over[sid] = min(over[sid], wall - st["wall_time_s"])
             evals[sid] = st["derivative_evaluations"]
             if rnd == 0:
                 first_py += wall
@@ -119,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     print(f"  engine time in Rust (run)  {ms * tot_rust:8.2f} ms   ratio {tot_rust / TARGET_S:.2f}")
     print(
-        f"  Python side (parse, conversion, freeing): {ms * (tot_py - tot_rust):.2f} ms; round 1 "
+        f"  Python side (parse, conversion, freeing): {ms * sum(over.values()):.2f} ms; round 1 "
         f"(first runs of the process): Python {ms * first_py:.2f} ms, Rust {ms * first_rust:.2f} ms"
     )
     prof_sum = sum(tot.values())
