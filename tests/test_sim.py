@@ -340,6 +340,8 @@ def test_available_models_and_output_keys():
     out = run(typical(duration_s=120.0))
     assert set(out) == {"columns", "constants_start", "constants_end", "models", "stats"}
     assert out["columns"]["t_s"].tolist() == [0.0, 60.0, 120.0]
+    for v in out["columns"].values():  # float64 arrays (tests/test_stepping.py: same bits)
+        assert isinstance(v, np.ndarray) and v.dtype == np.float64 and v.shape == (3,)
     c = out["constants_start"]
     assert c["mu_earth_m3ps2"] == MU and out["constants_end"] == c
     # r_pol and e^2 from the ellipsoid (SCENARIOS.md sec. 4 values).

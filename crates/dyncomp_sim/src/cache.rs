@@ -97,3 +97,20 @@ pub fn de405_span(dir: &str, jd_start_tt: f64, jd_end_tt: f64) -> Result<De405, 
         De405::from_dir_span(dir, jd_start_tt, jd_end_tt)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nutation_fit_cache_returns_the_fit_of_its_own_arguments() {
+        let a = JulianDate::new(2454424.5, 0.000_372_5);
+        let b = JulianDate::new(2454424.5, 0.25);
+        for _ in 0..2 {
+            for (start, span) in [(a, 0.34), (a, 1.2), (b, 0.34)] {
+                assert_eq!(nutation_fit(start, span), NutationFit::new(start, span));
+            }
+        }
+        assert_ne!(nutation_fit(a, 0.34), nutation_fit(b, 0.34));
+    }
+}
