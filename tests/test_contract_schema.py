@@ -58,6 +58,8 @@ def test_explicit_policies_validate_and_bad_values_do_not(validator):
         "third_body": "battin",
         "drag_inputs": "each_evaluation",
         "quaternion_normalisation": "at_restarts",
+        "ephemeris": "exact",
+        "atmosphere": "exact",
     }
     validator.validate(good)
     preset = dict(cfg, policies="jeod_parity")

@@ -292,6 +292,8 @@ def test_policies_presets_and_explicit_values():
         "third_body": "battin",
         "drag_inputs": "each_evaluation",
         "quaternion_normalisation": "at_restarts",
+        "ephemeris": "exact",
+        "atmosphere": "exact",
     }
     got = to_contract(r, "reference", data, explicit)["policies"]
     assert got["earth_orientation"] == {"refresh": {"interval_s": 60.0}}
@@ -357,6 +359,8 @@ def test_every_contract_validates_against_the_engines_schema():
         "third_body": "direct_minus_indirect",
         "drag_inputs": "step_start",
         "quaternion_normalisation": "every_step",
+        "ephemeris": "exact",
+        "atmosphere": "exact",
     }
     checked, errors = 0, []
     for sid in scenario_ids():
@@ -401,6 +405,8 @@ def test_python_vocabularies_are_the_schemas_enumerations():
         "ThirdBodyFormula": set(POLICY_VALUES["third_body"]),
         "DragInputHold": set(POLICY_VALUES["drag_inputs"]),
         "QuaternionNormalisation": set(POLICY_VALUES["quaternion_normalisation"]),
+        "EphemerisPolicy": set(POLICY_VALUES["ephemeris"]),
+        "AtmospherePolicy": set(POLICY_VALUES["atmosphere"]),
         "AtmosphereModel": set(MODELS_SCHEMA["atmosphere"].choices),
         "AttitudeReference": set(FRAMES),
     }

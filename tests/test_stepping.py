@@ -93,6 +93,8 @@ def test_rk4_with_the_jeod_policies_written_out_is_rk4_parity():
         "third_body": "direct_minus_indirect",
         "drag_inputs": "step_start",
         "quaternion_normalisation": "every_step",
+        "ephemeris": "exact",
+        "atmosphere": "exact",
     }
     explicit["duration_s"] = cfg["duration_s"] = 600.0
     a, b = batch(cfg), batch(explicit)
@@ -111,6 +113,8 @@ def test_dop853_with_jeod_earth_orientation_refresh():
         "third_body": "battin",
         "drag_inputs": "each_evaluation",
         "quaternion_normalisation": "at_restarts",
+        "ephemeris": "exact",
+        "atmosphere": "exact",
     }
     par = contract("RUN_3B", "reference-parity")
     par["duration_s"] = 1800.0

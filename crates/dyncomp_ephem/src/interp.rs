@@ -19,7 +19,7 @@ pub struct SunMoonInterp {
 }
 
 impl SunMoonInterp {
-    /// Windows of `window_s` seconds (60-600 s measured) starting at `origin_s`.
+    /// Windows of `window_s` seconds (60-3600 s measured) starting at `origin_s`.
     pub fn new(origin_s: f64, window_s: f64) -> Self {
         Self {
             windows: Windowed::new(origin_s, window_s),

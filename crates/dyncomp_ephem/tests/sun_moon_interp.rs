@@ -1,5 +1,5 @@
 //! `SunMoonInterp` (geocentric Sun and Moon interpolated in fixed windows) against the exact
-//! DE405 evaluation at every test time: windows of 60-600 s over the 8-h SIM_dyncomp run,
+//! DE405 evaluation at every test time: windows of 60-3600 s over the 8-h SIM_dyncomp run,
 //! window grids aligned with and offset from the epoch (which is a 4-day Moon granule
 //! boundary, so offset windows straddle it), times dense inside windows and on their edges.
 //! Required: Moon <= 1e-6 m; Sun <= 1e-6 m plus one unit in the last place of its coordinates
@@ -19,7 +19,7 @@ fn interpolated_sun_moon_match_de405() {
         de.sun_moon_positions_geocentric_j2000((jd.day, jd.frac))
     };
     for origin in [0.0, -137.0] {
-        for window in [60.0, 120.0, 300.0, 600.0] {
+        for window in [60.0, 120.0, 300.0, 600.0, 1800.0, 3600.0] {
             let mut interp = SunMoonInterp::new(origin, window);
             let (mut e_sun, mut e_moon, mut ulp_sun) = (0.0f64, 0.0f64, 0.0f64);
             let mut times: Vec<f64> = (0..12000)

@@ -1,5 +1,5 @@
 //! `OrientationInterp` (P N and GAST interpolated in fixed windows) against the exact
-//! IAU-76/80 evaluation at every test time: windows of 60-600 s over the 8-h SIM_dyncomp
+//! IAU-76/80 evaluation at every test time: windows of 60-3600 s over the 8-h SIM_dyncomp
 //! run, with and without polar motion, times dense inside windows and on their edges.
 //! Required: <= 1e-15 rad on every element of P N (direction cosines: an element error
 //! bounds the angle). GAST and the full matrix: the exact IAU-82 GMST itself carries
@@ -31,7 +31,7 @@ fn interpolated_orientation_matches_exact_within_1e_15_rad() {
         let exact = |t: f64| -> Result<EarthOrientation, ()> {
             Ok(earth_orientation(tm.jd_tt(t), tm.jd_ut1(t), polar))
         };
-        for window in [60.0, 120.0, 300.0, 600.0] {
+        for window in [60.0, 120.0, 300.0, 600.0, 1800.0, 3600.0] {
             let mut interp = OrientationInterp::new(0.0, window);
             let (mut e_gast, mut e_np, mut e_t) = (0.0f64, 0.0f64, 0.0f64);
             let mut noise_gast = 0.0f64;

@@ -91,13 +91,17 @@ impl<const N: usize, const M: usize> Fit<N, M> {
 }
 
 /// Fixed windows [origin + k L, origin + (k + 1) L) of length `L`, each with its own [`Fit`],
-/// refitted when a time outside the current window is asked for. The value at a time depends
-/// only on the time (the window is fixed by it), never on the order of the calls.
+/// fitted when a time outside the two most recently used windows is asked for (two, so that
+/// times going back and forth over a window edge, as a dense output's evaluations inside the
+/// last step do, do not refit each time). The value at a time depends only on the time (the
+/// window is fixed by it), never on the order of the calls.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Windowed<const N: usize, const M: usize> {
     origin: f64,
     length: f64,
+    /// The most recently used window and the one used before it.
     current: Option<(i64, Fit<N, M>)>,
+    previous: Option<(i64, Fit<N, M>)>,
 }
 
 impl<const N: usize, const M: usize> Windowed<N, M> {
@@ -108,6 +112,7 @@ impl<const N: usize, const M: usize> Windowed<N, M> {
             origin,
             length,
             current: None,
+            previous: None,
         }
     }
 
@@ -125,13 +130,18 @@ impl<const N: usize, const M: usize> Windowed<N, M> {
         f: impl FnMut(f64) -> Result<[f64; M], E>,
     ) -> Result<[f64; M], E> {
         let k = ((t - self.origin) / self.length).floor() as i64;
-        match &self.current {
-            Some((kc, fit)) if *kc == k => Ok(fit.eval(t)),
+        match (&self.current, &self.previous) {
+            (Some((kc, fit)), _) if *kc == k => Ok(fit.eval(t)),
+            (_, Some((kp, _))) if *kp == k => {
+                std::mem::swap(&mut self.current, &mut self.previous);
+                let (_, fit) = self.current.as_ref().expect("swapped in");
+                Ok(fit.eval(t))
+            }
             _ => {
                 let a = self.origin + self.length * k as f64;
                 let fit = try_fit(a, a + self.length, f)?;
                 let v = fit.eval(t);
-                self.current = Some((k, fit));
+                self.previous = self.current.replace((k, fit));
                 Ok(v)
             }
         }
@@ -181,5 +191,50 @@ mod tests {
         println!("polynomial max abs err {worst:e}; exp max rel err {worst_exp:e}");
         assert!(worst < 1e-14);
         assert!(worst_exp < 5e-15);
+    }
+
+    #[test]
+    fn windows_depend_on_the_time_only_and_keep_two_fits() {
+        // sin over unit windows (8 nodes: interpolation error <= 0.5^8 / (2^7 8!) = 7.6e-10): the same times asked in two different orders give the same
+        // bits, and times alternating over one window edge fit each window once.
+        let fits = std::cell::Cell::new(0);
+        let f = |t: f64| {
+            fits.set(fits.get() + 1);
+            Ok::<_, ()>([t.sin()])
+        };
+        let times: Vec<f64> = (0..200).map(|i| 0.037 * i as f64).collect();
+        let mut w = Windowed::<8, 1>::new(0.0, 1.0);
+        let forward: Vec<f64> = times.iter().map(|&t| w.eval(t, f).unwrap()[0]).collect();
+        let mut w = Windowed::<8, 1>::new(0.0, 1.0);
+        let mut backward: Vec<f64> = times
+            .iter()
+            .rev()
+            .map(|&t| w.eval(t, f).unwrap()[0])
+            .collect();
+        backward.reverse();
+        let same = forward
+            .iter()
+            .zip(&backward)
+            .filter(|(a, b)| a.to_bits() == b.to_bits())
+            .count();
+        let err = times
+            .iter()
+            .zip(&forward)
+            .map(|(t, v)| (v - t.sin()).abs())
+            .fold(0.0, f64::max);
+        let mut w = Windowed::<8, 1>::new(0.0, 1.0);
+        fits.set(0);
+        for i in 0..100 {
+            w.eval(if i % 2 == 0 { 0.99 } else { 1.01 }, f).unwrap();
+        }
+        println!(
+            "{same} of {} values identical in both orders, max |err| {err:e}; {} node \
+                  calls for 100 alternating times",
+            times.len(),
+            fits.get()
+        );
+        assert_eq!(same, times.len());
+        assert!(err < 1e-9);
+        assert_eq!(fits.get(), 16);
     }
 }

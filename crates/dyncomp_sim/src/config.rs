@@ -43,8 +43,8 @@ pub struct ScenarioConfig {
     /// Scheduled forces/torques in the structural frame, active on [t_on_s, t_off_s).
     pub wrenches: Vec<Wrench>,
     pub integrator: IntegratorConfig,
-    /// Evaluation policies (Earth-orientation refresh, third-body formula, drag-input hold,
-    /// quaternion normalisation), independent of the integrator: a preset name or explicit
+    /// Evaluation policies (Earth orientation, third-body formula, drag-input hold,
+    /// quaternion normalisation, ephemeris, atmosphere evaluation), independent of the integrator: a preset name or explicit
     /// settings. Absent: the default preset of `integrator.method` ([`IntegratorMethod`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub policies: Option<PolicySpec>,
@@ -131,7 +131,21 @@ pub enum PolicyPreset {
     /// Every quantity at the instant of each evaluation, Battin's third-body form, quaternion
     /// normalised at integrator restarts and in reported states.
     Exact,
+    /// `exact` except three evaluation kernels of the derivative evaluations: Earth orientation
+    /// interpolated in fixed [`FAST_ORIENTATION_WINDOW_S`] windows, Sun and Moon interpolated in
+    /// fixed [`FAST_EPHEMERIS_WINDOW_S`] windows, MET by its fast path (log rows keep the exact
+    /// values; docs/performance.md gives the measured differences from `exact`).
+    Fast,
 }
+
+/// Window of the `fast` preset's Earth-orientation interpolation [s] (docs/performance.md).
+pub const FAST_ORIENTATION_WINDOW_S: f64 = 3600.0;
+/// Window of the `fast` preset's Sun/Moon interpolation [s] (docs/performance.md).
+pub const FAST_EPHEMERIS_WINDOW_S: f64 = 3600.0;
+/// Longest interpolation window [s]: the range over which the interpolants were measured
+/// against the exact evaluations (dyncomp_frames `tests/orientation_interp.rs`, dyncomp_ephem
+/// `tests/sun_moon_interp.rs`: 60-3600 s).
+pub const MAX_WINDOW_S: f64 = 3600.0;
 
 /// Evaluation policies, each independent of the integrator.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
@@ -141,6 +155,8 @@ pub struct Policies {
     pub third_body: ThirdBodyFormula,
     pub drag_inputs: DragInputHold,
     pub quaternion_normalisation: QuaternionNormalisation,
+    pub ephemeris: EphemerisPolicy,
+    pub atmosphere: AtmospherePolicy,
 }
 
 /// How often the Earth orientation's slow part is formed.
@@ -152,6 +168,33 @@ pub enum EarthOrientationPolicy {
     /// JEOD's schedule: precession, nutation and the equation of the equinoxes refreshed at
     /// t = 0 and every `interval_s` (held in between), GAST from JEOD's GMST at every evaluation.
     Refresh { interval_s: f64 },
+    /// The exact orientation at 6 Chebyshev nodes of fixed windows [k w, (k + 1) w) of
+    /// simulation time (`window_s` = w, 0 < w <= [`MAX_WINDOW_S`]), P N and GAST interpolated there in
+    /// derivative evaluations (dyncomp_frames `OrientationInterp`); log rows keep the exact values.
+    Interpolated { window_s: f64 },
+}
+
+/// How the geocentric Sun and Moon positions of the third-body forces are formed.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum EphemerisPolicy {
+    /// DE405 evaluated at every instant.
+    Exact,
+    /// DE405 at 8 Chebyshev nodes of fixed windows [k w, (k + 1) w) of simulation time
+    /// (`window_s` = w, 0 < w <= [`MAX_WINDOW_S`]), interpolated there in derivative evaluations
+    /// (dyncomp_ephem `SunMoonInterp`); log rows keep the exact values.
+    Interpolated { window_s: f64 },
+}
+
+/// How MET V2.0 is evaluated for the drag law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum AtmospherePolicy {
+    /// The model's equations as written (node-by-node quadrature).
+    Exact,
+    /// The fast path (dyncomp_atmos `met_atmosphere_fast`: the full-cell diffusion integrals
+    /// interpolated in the exospheric temperature); log rows keep the exact values.
+    Fast,
 }
 
 /// Form of the third-body perturbation.
@@ -205,6 +248,7 @@ impl PolicyPreset {
         match self {
             Self::JeodParity => "jeod_parity",
             Self::Exact => "exact",
+            Self::Fast => "fast",
         }
     }
     /// The policies of the preset for a scenario (JEOD parity takes the scenario's RNP interval).
@@ -217,12 +261,26 @@ impl PolicyPreset {
                 third_body: ThirdBodyFormula::DirectMinusIndirect,
                 drag_inputs: DragInputHold::StepStart,
                 quaternion_normalisation: QuaternionNormalisation::EveryStep,
+                ephemeris: EphemerisPolicy::Exact,
+                atmosphere: AtmospherePolicy::Exact,
             },
             Self::Exact => Policies {
                 earth_orientation: EarthOrientationPolicy::Exact,
                 third_body: ThirdBodyFormula::Battin,
                 drag_inputs: DragInputHold::EachEvaluation,
                 quaternion_normalisation: QuaternionNormalisation::AtRestarts,
+                ephemeris: EphemerisPolicy::Exact,
+                atmosphere: AtmospherePolicy::Exact,
+            },
+            Self::Fast => Policies {
+                earth_orientation: EarthOrientationPolicy::Interpolated {
+                    window_s: FAST_ORIENTATION_WINDOW_S,
+                },
+                ephemeris: EphemerisPolicy::Interpolated {
+                    window_s: FAST_EPHEMERIS_WINDOW_S,
+                },
+                atmosphere: AtmospherePolicy::Fast,
+                ..Self::Exact.policies(cfg)
             },
         }
     }

@@ -2,17 +2,21 @@
 //! atmosphere, built once from the contract and passed into every model call; and the optional
 //! per-model profiler.
 
-use dyncomp_atmos::{met_atmosphere_with, MetInputs, MetOptions, MetOutput};
-use dyncomp_ephem::De405;
+use dyncomp_atmos::{
+    met_atmosphere_fast, met_atmosphere_with, MetFastCache, MetInputs, MetOptions, MetOutput,
+};
+use dyncomp_ephem::{De405, SunMoonInterp};
 use dyncomp_frames::{
     earth_orientation_with_nutation, geodetic_from_ecef, gmst_seconds_jeod, jeod_ut1_tjt,
-    polar_motion, wrap_two_pi, EarthOrientation, NutationFit, ParityEarthOrientation,
+    polar_motion, wrap_two_pi, EarthOrientation, NutationFit, OrientationInterp,
+    ParityEarthOrientation,
 };
 use dyncomp_math::{mat_mul, mat_vec, rot3, Mat3, Vec3};
 use dyncomp_time::TimeModel;
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::time::Instant;
 
+use crate::config::MAX_WINDOW_S;
 use crate::ModelError;
 
 /// Parts of the work that the optional profile times separately.
@@ -84,6 +88,17 @@ pub enum EarthMode {
     /// Chebyshev fit of the 106-term series over the run (error ~1e-18 rad, measured by
     /// dyncomp_frames' test), precession, obliquity and GMST exact.
     Exact(NutationFit),
+    /// Interpolated policy: in derivative evaluations P N and GAST interpolated in fixed
+    /// windows of simulation time between `Exact` evaluations at the windows' Chebyshev nodes;
+    /// [`Environment::orientation`] (log rows, the step-start MET) stays exact.
+    Interpolated(NutationFit, RefCell<OrientationInterp>),
+}
+
+thread_local! {
+    /// The fast MET's tables and day memo, shared by the runs of a thread: what it holds never
+    /// changes a result (its intervals are fitted on fixed nodes), and a run then does not
+    /// rebuild the tables (~50-90 us).
+    static MET_FAST_CACHE: RefCell<MetFastCache> = RefCell::new(MetFastCache::new());
 }
 
 /// The environment of a run, built once from the contract and passed into every model call:
@@ -96,6 +111,12 @@ pub struct Environment {
     pub ephem: Option<De405>,
     /// MET inputs when the atmosphere is modelled.
     pub met: Option<MetSettings>,
+    /// Atmosphere policy `fast`: the drag's MET (and the step-start hold's) by
+    /// `met_atmosphere_fast`; log rows keep the exact MET.
+    pub met_fast: bool,
+    /// Ephemeris policy `interpolated`: the Sun and Moon of derivative evaluations from fixed
+    /// windows of simulation time; log rows keep the exact DE405 values.
+    pub sun_moon_interp: Option<RefCell<SunMoonInterp>>,
     /// Ellipsoid of the geodetic coordinates.
     pub r_eq_m: f64,
     pub flattening_inv: f64,
@@ -130,7 +151,7 @@ impl Environment {
     fn orientation_untimed(&self, t_s: f64) -> EarthOrientation {
         match &self.earth {
             EarthMode::Parity(p) => p.at_sim_time(&self.time, t_s),
-            EarthMode::Exact(fit) => {
+            EarthMode::Exact(fit) | EarthMode::Interpolated(fit, _) => {
                 let jd_tt = self.time.jd_tt(t_s);
                 let (dpsi, deps) = fit.at(jd_tt);
                 earth_orientation_with_nutation(
@@ -204,6 +225,17 @@ impl Environment {
                 m
             }
             EarthMode::Exact(_) => self.orientation_deriv(t_s).t_j2000_to_ecef,
+            EarthMode::Interpolated(_, interp) => {
+                let t0 = self.prof.start();
+                let at = interp.borrow_mut().at(t_s, |t| {
+                    Ok::<_, std::convert::Infallible>(self.orientation_untimed(t))
+                });
+                self.prof.stop(t0, Slot::EarthOrientation);
+                match at {
+                    Ok(at) => at.t_j2000_to_ecef,
+                    Err(never) => match never {},
+                }
+            }
         };
         self.t_ecef_cache.set(Some((t_s, m)));
         m
@@ -231,24 +263,41 @@ impl Environment {
                 return Ok(Some(sm));
             }
         }
-        let sm = self.sun_moon(t_s)?;
+        let sm = match &self.sun_moon_interp {
+            Some(interp) => self.sun_moon_interpolated(interp, t_s)?,
+            None => self.sun_moon(t_s)?,
+        };
         if let Some(sm) = sm {
             self.sun_moon_cache.set(Some((t_s, sm)));
         }
         Ok(sm)
     }
 
-    /// MET V2.0 at the vehicle: geodetic coordinates in the Earth-fixed frame of the current
-    /// orientation, UTC truncated Julian date (SCENARIOS.md sec. 6).
+    /// MET V2.0 at the vehicle for the dynamics (the step-start hold): geodetic coordinates in
+    /// the Earth-fixed frame of the current orientation, UTC truncated Julian date
+    /// (SCENARIOS.md sec. 6); by the atmosphere policy.
     pub fn met_at(&self, t_s: f64, r_j2000: Vec3) -> Result<MetOutput, ModelError> {
-        self.met_with(t_s, r_j2000, false)
+        self.met_with(t_s, r_j2000, false, self.met_fast)
     }
 
-    /// MET for a density that is only logged (drag off): above the model's 2500 km top the
-    /// equations are evaluated anyway (an extrapolation, recorded in the log metadata) rather
-    /// than stopping a run whose dynamics do not depend on it.
-    pub fn met_logged_only(&self, t_s: f64, r_j2000: Vec3) -> Result<MetOutput, ModelError> {
-        self.met_with(t_s, r_j2000, true)
+    /// MET as [`Environment::met_at`] but always the exact evaluation, for log rows. With
+    /// `extrapolate` (a density that is only logged, drag off): above the model's 2500 km top
+    /// the equations are evaluated anyway (an extrapolation, recorded in the log metadata)
+    /// rather than stopping a run whose dynamics do not depend on it.
+    pub fn met_exact(
+        &self,
+        t_s: f64,
+        r_j2000: Vec3,
+        extrapolate: bool,
+    ) -> Result<MetOutput, ModelError> {
+        self.met_with(t_s, r_j2000, extrapolate, false)
+    }
+
+    /// The drag's MET of a derivative evaluation is the exact MET in the frame of
+    /// [`Environment::orientation`] (or, under the refresh policy, what the log has always
+    /// shown), so a log row may show it instead of evaluating MET again.
+    pub fn log_reuses_drag_met(&self) -> bool {
+        !self.met_fast && !matches!(self.earth, EarthMode::Interpolated(..))
     }
 
     fn met_with(
@@ -256,21 +305,34 @@ impl Environment {
         t_s: f64,
         r_j2000: Vec3,
         extrapolate: bool,
+        fast: bool,
     ) -> Result<MetOutput, ModelError> {
         if self.met.is_none() {
             return Err(ModelError::NoAtmosphere);
         }
         let t_ecef = self.orientation(t_s).t_j2000_to_ecef;
-        self.met_in_frame(t_s, &t_ecef, r_j2000, extrapolate)
+        self.met_eval(t_s, &t_ecef, r_j2000, extrapolate, fast)
     }
 
-    /// MET at the vehicle with the J2000 -> Earth-fixed matrix already formed for `t_s`.
+    /// MET at the vehicle for a derivative evaluation (by the atmosphere policy), with the
+    /// J2000 -> Earth-fixed matrix already formed for `t_s`.
     pub fn met_in_frame(
         &self,
         t_s: f64,
         t_j2000_to_ecef: &Mat3,
         r_j2000: Vec3,
         extrapolate: bool,
+    ) -> Result<MetOutput, ModelError> {
+        self.met_eval(t_s, t_j2000_to_ecef, r_j2000, extrapolate, self.met_fast)
+    }
+
+    fn met_eval(
+        &self,
+        t_s: f64,
+        t_j2000_to_ecef: &Mat3,
+        r_j2000: Vec3,
+        extrapolate: bool,
+        fast: bool,
     ) -> Result<MetOutput, ModelError> {
         let Some(m) = &self.met else {
             return Err(ModelError::NoAtmosphere);
@@ -291,8 +353,12 @@ impl Environment {
             extrapolate_above_top: extrapolate,
             ..MetOptions::default()
         };
-        let out =
-            met_atmosphere_with(&inp, opt).map_err(|source| ModelError::Atmosphere { t_s, source });
+        let out = if fast {
+            MET_FAST_CACHE.with(|c| met_atmosphere_fast(&mut c.borrow_mut(), &inp, opt))
+        } else {
+            met_atmosphere_with(&inp, opt)
+        };
+        let out = out.map_err(|source| ModelError::Atmosphere { t_s, source });
         self.prof.stop(t0, Slot::Atmosphere);
         out
     }
@@ -303,10 +369,44 @@ impl Environment {
             return Ok(None);
         };
         let t0 = self.prof.start();
-        let jd = self.time.jd_tt(t_s);
-        let sm = e.sun_moon_positions_geocentric_j2000((jd.day, jd.frac));
+        let sm = self.de405_at(e, t_s);
         self.prof.stop(t0, Slot::Ephemeris);
-        let (r_sun, r_moon) = sm.map_err(|source| ModelError::Ephemeris { t_s, source })?;
+        let (r_sun, r_moon) = sm?;
         Ok(Some(SunMoonPos { r_sun, r_moon }))
+    }
+
+    fn de405_at(&self, e: &De405, t_s: f64) -> Result<(Vec3, Vec3), ModelError> {
+        let jd = self.time.jd_tt(t_s);
+        e.sun_moon_positions_geocentric_j2000((jd.day, jd.frac))
+            .map_err(|source| ModelError::Ephemeris { t_s, source })
+    }
+
+    /// The Sun and Moon of the interpolated ephemeris policy (exact DE405 at the nodes of the
+    /// window holding `t_s`).
+    fn sun_moon_interpolated(
+        &self,
+        interp: &RefCell<SunMoonInterp>,
+        t_s: f64,
+    ) -> Result<Option<SunMoonPos>, ModelError> {
+        let Some(e) = &self.ephem else {
+            return Ok(None);
+        };
+        let t0 = self.prof.start();
+        let sm = interp.borrow_mut().positions(t_s, |t| self.de405_at(e, t));
+        self.prof.stop(t0, Slot::Ephemeris);
+        let (r_sun, r_moon) = sm?;
+        Ok(Some(SunMoonPos { r_sun, r_moon }))
+    }
+}
+
+/// An interpolation window of the Earth-orientation or ephemeris policy [s], or why it is
+/// refused: it must be positive, finite and at most [`MAX_WINDOW_S`] (the measured range).
+pub fn check_window(window_s: f64) -> Result<f64, String> {
+    if window_s > 0.0 && window_s <= MAX_WINDOW_S {
+        Ok(window_s)
+    } else {
+        Err(format!(
+            "interpolation window {window_s} s: must be positive and at most {MAX_WINDOW_S} s"
+        ))
     }
 }

@@ -7,22 +7,23 @@ use dyncomp_dynamics::{
     quat_from_transform, quat_normalize, quat_to_transform, rk4_step, CorrectorMode, Dop853,
     Dop853Settings, Multistep, MultistepSettings,
 };
-use dyncomp_ephem::De405;
+use dyncomp_ephem::{De405, SunMoonInterp};
 use dyncomp_frames::{
     check_ellipsoid, euler_to_matrix, geodetic_from_ecef, lvlh_from_rv, matrix_to_euler,
-    EulerSequence, NutationFit, ParityEarthOrientation,
+    EulerSequence, NutationFit, OrientationInterp, ParityEarthOrientation,
 };
 use dyncomp_gravity::SphericalHarmonics;
 use dyncomp_math::{inverse, mat_mul, mat_vec, transpose, Mat3, Vec3, ZERO3};
 use dyncomp_time::TimeModel;
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
 use crate::config::{
-    AtmosphereModel, AttitudeReference, DragInputHold, EarthOrientationPolicy, IntegratorMethod,
-    Policies, PolicyPreset, QuaternionNormalisation, ScenarioConfig, ThirdBodyFormula, Wrench,
+    AtmosphereModel, AtmospherePolicy, AttitudeReference, DragInputHold, EarthOrientationPolicy,
+    EphemerisPolicy, IntegratorMethod, Policies, PolicyPreset, QuaternionNormalisation,
+    ScenarioConfig, ThirdBodyFormula, Wrench,
 };
 use crate::dynamics::{split, Dynamics, MassProperties, State};
-use crate::environment::{EarthMode, Environment, MetSettings, Profiler};
+use crate::environment::{check_window, EarthMode, Environment, MetSettings, Profiler};
 use crate::kernels::{osculating_elements, w_inertial_from_lvlh_rate};
 use crate::models::{
     Body, Description, Drag, DragDensity, EarthGravity, ForceModel, GravityGradientTorque, Held,
@@ -140,15 +141,31 @@ fn build_environment(cfg: &ScenarioConfig, pol: &Policies) -> Result<Environment
     )
     .map_err(|e| invalid_from(cfg, "time", e))?;
     let polar = cfg.earth.polar_motion_rad;
+    // The fit covers the run plus a margin (stage times never leave it; outside it the exact
+    // series is used) plus `past_end_s` (the nodes of the last interpolation window).
+    let nutation_fit = |past_end_s: f64| {
+        let span_days = cfg.duration_s.max(0.0) / 86400.0 + 0.01;
+        NutationFit::new(time.jd_tt(0.0), span_days + past_end_s / 86400.0)
+    };
+    let window = |key: &str, w: f64| check_window(w).map_err(|reason| invalid(cfg, key, reason));
     let earth = match pol.earth_orientation {
         EarthOrientationPolicy::Refresh { .. } => {
             EarthMode::Parity(ParityEarthOrientation::new(time.jd_tt(0.0), polar))
         }
-        EarthOrientationPolicy::Exact => {
-            // The fit covers the run plus a margin (stage times never leave it; outside it the
-            // exact series is used).
-            let span_days = cfg.duration_s.max(0.0) / 86400.0 + 0.01;
-            EarthMode::Exact(NutationFit::new(time.jd_tt(0.0), span_days))
+        EarthOrientationPolicy::Exact => EarthMode::Exact(nutation_fit(0.0)),
+        EarthOrientationPolicy::Interpolated { window_s } => {
+            let w = window("policies.earth_orientation.window_s", window_s)?;
+            EarthMode::Interpolated(
+                nutation_fit(w),
+                RefCell::new(OrientationInterp::new(0.0, w)),
+            )
+        }
+    };
+    let sun_moon_interp = match pol.ephemeris {
+        EphemerisPolicy::Exact => None,
+        EphemerisPolicy::Interpolated { window_s } => {
+            let w = window("policies.ephemeris.window_s", window_s)?;
+            Some(RefCell::new(SunMoonInterp::new(0.0, w)))
         }
     };
     check_ellipsoid(cfg.earth.r_eq_m, cfg.earth.flattening_inv)
@@ -187,6 +204,8 @@ fn build_environment(cfg: &ScenarioConfig, pol: &Policies) -> Result<Environment
             f107_avg: cfg.atmosphere.f107_avg,
             ap: cfg.atmosphere.ap,
         }),
+        met_fast: pol.atmosphere == AtmospherePolicy::Fast,
+        sun_moon_interp,
         r_eq_m: cfg.earth.r_eq_m,
         flattening_inv: cfg.earth.flattening_inv,
         prof: Profiler::default(),
@@ -526,7 +545,7 @@ impl Simulation {
                 }
                 Some(interval_s)
             }
-            EarthOrientationPolicy::Exact => None,
+            EarthOrientationPolicy::Exact | EarthOrientationPolicy::Interpolated { .. } => None,
         };
         let mut bounds: Vec<f64> = vec![0.0, t_end];
         for w in &cfg.wrenches {
@@ -1114,15 +1133,14 @@ impl Simulation {
             log.put3("r_moon_j2000", "_m", sm.r_moon);
         }
         if env.met.is_some() {
-            // The drag's MET at this (t, r) when the step start or the evaluation formed it.
-            let (rho, temp) = match held.met_rho_temp.or(aux.met_rho_temp) {
+            // The drag's MET at this (t, r) when the step start or the evaluation formed it and
+            // it is the exact one; else the exact MET (extrapolated above its top when only
+            // logged).
+            let drag_met = held.met_rho_temp.or(aux.met_rho_temp);
+            let (rho, temp) = match drag_met.filter(|_| env.log_reuses_drag_met()) {
                 Some(rt) => rt,
                 None => {
-                    let m = if self.cfg.drag.enabled {
-                        env.met_at(t, r)
-                    } else {
-                        env.met_logged_only(t, r)
-                    };
+                    let m = env.met_exact(t, r, !self.cfg.drag.enabled);
                     let m = m.map_err(|e| SimError::Integration {
                         scenario: self.cfg.id.clone(),
                         t_s: t,
@@ -1196,6 +1214,14 @@ impl Simulation {
                     file_label(&cfg.ephemeris_provenance, d)
                 ),
                 None => "none".into(),
+            } + &match pol.ephemeris {
+                EphemerisPolicy::Interpolated { window_s } if cfg.ephemeris_dir.is_some() => {
+                    format!(
+                        "; in derivative evaluations interpolated in fixed {window_s}-s windows \
+                         of sim time from DE405 at 8 Chebyshev nodes (log rows: exact)"
+                    )
+                }
+                _ => String::new(),
             },
         );
         put(
@@ -1208,6 +1234,12 @@ impl Simulation {
                 ),
                 EarthOrientationPolicy::Exact => format!(
                     "IAU-76/80 FK5 exact at every evaluation; polar motion {:?}",
+                    cfg.earth.polar_motion_rad
+                ),
+                EarthOrientationPolicy::Interpolated { window_s } => format!(
+                    "IAU-76/80 FK5, in derivative evaluations P N and GAST interpolated in fixed \
+                     {window_s}-s windows of sim time from the exact values at 6 Chebyshev nodes \
+                     (log rows: exact); polar motion {:?}",
                     cfg.earth.polar_motion_rad
                 ),
             },
@@ -1262,13 +1294,16 @@ impl Simulation {
         put(
             "policies",
             format!(
-                "{}earth_orientation {}, third_body {}, drag_inputs {}, quaternion_normalisation {}",
+                "{}earth_orientation {}, third_body {}, drag_inputs {}, quaternion_normalisation {}, \
+                 ephemeris {}, atmosphere {}",
                 self.preset
                     .map_or(String::new(), |p| format!("preset {}: ", p.name())),
                 match pol.earth_orientation {
                     EarthOrientationPolicy::Exact => "exact".to_string(),
                     EarthOrientationPolicy::Refresh { interval_s } =>
                         format!("refresh every {interval_s} s"),
+                    EarthOrientationPolicy::Interpolated { window_s } =>
+                        format!("interpolated in {window_s}-s windows"),
                 },
                 match pol.third_body {
                     ThirdBodyFormula::Battin => "battin",
@@ -1281,6 +1316,15 @@ impl Simulation {
                 match pol.quaternion_normalisation {
                     QuaternionNormalisation::EveryStep => "every_step",
                     QuaternionNormalisation::AtRestarts => "at_restarts",
+                },
+                match pol.ephemeris {
+                    EphemerisPolicy::Exact => "exact".to_string(),
+                    EphemerisPolicy::Interpolated { window_s } =>
+                        format!("interpolated in {window_s}-s windows"),
+                },
+                match pol.atmosphere {
+                    AtmospherePolicy::Exact => "exact",
+                    AtmospherePolicy::Fast => "fast",
                 }
             ),
         );
@@ -1305,7 +1349,13 @@ impl Simulation {
                         DragInputHold::StepStart => "at step start, held over the stages",
                         DragInputHold::EachEvaluation => "at every evaluation",
                     }
-                )
+                ) + match pol.atmosphere {
+                    AtmospherePolicy::Exact => "",
+                    AtmospherePolicy::Fast => {
+                        "; fast MET in the dynamics (full-cell diffusion integrals interpolated \
+                         in T_inf), logged density and temperature: exact MET"
+                    }
+                }
             } else {
                 "none".into()
             },

@@ -55,14 +55,26 @@ GAUSS_JACKSON: dict[str, Any] = {
 #: integrator methods the engine accepts (config.rs ``IntegratorMethod``)
 METHODS = ("rk4_parity", "rk4", "dop853", "gauss_jackson")
 
-#: named sets of evaluation policies of the engine (config.rs ``PolicyPreset``)
-POLICY_PRESETS = ("jeod_parity", "exact")
-#: the keys of explicit policies (config.rs ``Policies``) and their allowed values
+#: named sets of evaluation policies of the engine (config.rs ``PolicyPreset``); ``fast`` is
+#: ``exact`` with the Earth orientation and the Sun/Moon interpolated in fixed windows and the
+#: fast MET path in the derivative evaluations (docs/performance.md)
+POLICY_PRESETS = ("jeod_parity", "exact", "fast")
+#: the keys of explicit policies (config.rs ``Policies``) and their allowed values; a value
+#: that takes a parameter is written {value: {parameter: number}} (:data:`POLICY_PARAMETERS`)
 POLICY_VALUES: dict[str, tuple[str, ...]] = {
-    "earth_orientation": ("exact", "refresh"),
+    "earth_orientation": ("exact", "refresh", "interpolated"),
     "third_body": ("battin", "direct_minus_indirect"),
     "drag_inputs": ("each_evaluation", "step_start"),
     "quaternion_normalisation": ("every_step", "at_restarts"),
+    "ephemeris": ("exact", "interpolated"),
+    "atmosphere": ("exact", "fast"),
+}
+#: (policy key, value) -> (its parameter [s], largest allowed value); the parameter must be
+#: positive, finite and at most that (config.rs ``MAX_WINDOW_S`` for the windows)
+POLICY_PARAMETERS: dict[tuple[str, str], tuple[str, float]] = {
+    ("earth_orientation", "refresh"): ("interval_s", math.inf),
+    ("earth_orientation", "interpolated"): ("window_s", 3600.0),
+    ("ephemeris", "interpolated"): ("window_s", 3600.0),
 }
 
 
@@ -203,8 +215,17 @@ class DataLocator:
         )
 
 
+def _allowed_shown(key: str) -> str:
+    """The allowed values of policy ``key`` as a message shows them."""
+    shown = []
+    for v in POLICY_VALUES[key]:
+        par = POLICY_PARAMETERS.get((key, v))
+        shown.append(f"{{'{v}': {{'{par[0]}': s}}}}" if par else v)
+    return ", ".join(shown)
+
+
 def check_policies(policies: str | Mapping[str, Any]) -> str | dict[str, Any]:
-    """``policies`` as the contract takes them (a preset name or the four explicit policies);
+    """``policies`` as the contract takes them (a preset name or every explicit policy);
     ``DyncompInputError`` naming the key and the allowed values."""
     if isinstance(policies, str):
         if policies not in POLICY_PRESETS:
@@ -220,22 +241,29 @@ def check_policies(policies: str | Mapping[str, Any]) -> str | dict[str, Any]:
             )
     for key, allowed in POLICY_VALUES.items():
         if key not in policies:
-            raise DyncompInputError(f"policies: missing {key!r} (allowed: {', '.join(allowed)})")
+            raise DyncompInputError(f"policies: missing {key!r} (allowed: {_allowed_shown(key)})")
         v = policies[key]
-        if key == "earth_orientation" and isinstance(v, Mapping):
-            iv = v.get("refresh", {}).get("interval_s") if "refresh" in v else None
-            if len(v) != 1 or not isinstance(iv, int | float) or not iv > 0.0:
+        if isinstance(v, Mapping):
+            name, arg = next(iter(v.items())) if len(v) == 1 else (None, None)
+            par = POLICY_PARAMETERS.get((key, name)) if isinstance(name, str) else None
+            x = arg.get(par[0]) if par and isinstance(arg, Mapping) and len(arg) == 1 else None
+            if (
+                par is None
+                or not isinstance(x, int | float)
+                or isinstance(x, bool)
+                or not (0.0 < x <= par[1] and math.isfinite(x))
+            ):
+                limit = "" if par is None or math.isinf(par[1]) else f", at most {par[1]:g}"
                 raise DyncompInputError(
-                    "policies.earth_orientation: expected 'exact' or "
-                    "{'refresh': {'interval_s': <positive seconds>}}"
+                    f"policies.{key}: {v!r}: expected one of {_allowed_shown(key)} "
+                    f"(positive seconds{limit})"
                 )
-            out[key] = {"refresh": {"interval_s": float(iv)}}
-        elif v in allowed and not (key == "earth_orientation" and v == "refresh"):
+            out[key] = {name: {par[0]: float(x)}}
+        elif v in allowed and (key, v) not in POLICY_PARAMETERS:
             out[key] = v
         else:
-            shown = "exact, {'refresh': {'interval_s': s}}" if key == "earth_orientation" else None
             raise DyncompInputError(
-                f"policies.{key}: unknown value {v!r}; allowed: {shown or ', '.join(allowed)}"
+                f"policies.{key}: unknown value {v!r}; allowed: {_allowed_shown(key)}"
             )
     return out
 
