@@ -410,3 +410,26 @@ pub fn check_window(window_s: f64) -> Result<f64, String> {
         ))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn windows_outside_the_measured_range_are_refused() {
+        for w in [
+            0.0,
+            -1.0,
+            f64::NAN,
+            f64::INFINITY,
+            MAX_WINDOW_S * (1.0 + 1e-15),
+        ] {
+            let e = check_window(w);
+            println!("{w}: {e:?}");
+            assert!(e.is_err());
+        }
+        for w in [1e-3, 600.0, MAX_WINDOW_S] {
+            assert_eq!(check_window(w), Ok(w));
+        }
+    }
+}
