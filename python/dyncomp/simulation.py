@@ -49,11 +49,13 @@ class Simulation:
         ``"reference"`` (DOP853) or ``"reference-parity"`` (JEOD-parity RK4).
     policies
         Optional evaluation policies of the contract: a preset name (``"jeod_parity"``,
-        ``"exact"``) or a dict with ``earth_orientation`` (``"exact"`` or
-        ``{"refresh": {"interval_s": 60.0}}``), ``third_body`` (``"battin"``,
-        ``"direct_minus_indirect"``), ``drag_inputs`` (``"each_evaluation"``, ``"step_start"``)
-        and ``quaternion_normalisation`` (``"every_step"``, ``"at_restarts"``). Default: the
-        preset of the mode's integrator.
+        ``"exact"``, ``"fast"``) or a dict with ``earth_orientation`` (``"exact"``,
+        ``{"refresh": {"interval_s": 60.0}}`` or ``{"interpolated": {"window_s": 3600.0}}``),
+        ``third_body`` (``"battin"``, ``"direct_minus_indirect"``), ``drag_inputs``
+        (``"each_evaluation"``, ``"step_start"``), ``quaternion_normalisation``
+        (``"every_step"``, ``"at_restarts"``), ``ephemeris`` (``"exact"`` or
+        ``{"interpolated": {"window_s": 3600.0}}``) and ``atmosphere`` (``"exact"``,
+        ``"fast"``). Default: the preset of the mode's integrator.
     gravity_field
         Optional gravity field overriding the scenario's (as ``dyncomp run --gravity-field``).
     """
