@@ -1145,8 +1145,14 @@ impl Simulation {
         log.put("deps_rad", eo.deps);
         log.put("eqeq_rad", eo.eqeq);
         log.put("gast_rad", eo.gast);
-        // The evaluation above formed (and cached) the Sun and Moon at t: the same values.
-        if let Ok(Some(sm)) = env.sun_moon_deriv(t) {
+        // The evaluation above formed (and cached) the Sun and Moon at t: the same values, unless
+        // the ephemeris policy interpolates them (the log shows the exact ephemeris).
+        let sm = if env.sun_moon_interp.is_some() {
+            env.sun_moon(t)
+        } else {
+            env.sun_moon_deriv(t)
+        };
+        if let Ok(Some(sm)) = sm {
             log.put3("r_sun_j2000", "_m", sm.r_sun);
             log.put3("r_moon_j2000", "_m", sm.r_moon);
         }
