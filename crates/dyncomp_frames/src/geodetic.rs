@@ -41,10 +41,12 @@ pub fn geodetic_from_ecef(r_ecef: Vec3, r_eq: f64, flattening_inv: f64) -> (f64,
     // Parametric latitude beta: tan(beta) = (1 - f) tan(lat).
     let mut beta = z.atan2((1.0 - f) * p);
     let mut lat = 0.0;
+    // sin and cos of the latest latitude (the height below reuses them).
+    let (mut sl, mut cl) = (0.0, 1.0);
     for _ in 0..20 {
         let (sb, cb) = beta.sin_cos();
         let lat_new = (z + ep2 * b * sb * sb * sb).atan2(p - e2 * a * cb * cb * cb);
-        let (sl, cl) = lat_new.sin_cos();
+        (sl, cl) = lat_new.sin_cos();
         let beta_new = ((1.0 - f) * sl).atan2(cl);
         let converged = (lat_new - lat).abs() < 1e-15 && (beta_new - beta).abs() < 1e-15;
         lat = lat_new;
@@ -57,7 +59,6 @@ pub fn geodetic_from_ecef(r_ecef: Vec3, r_eq: f64, flattening_inv: f64) -> (f64,
     // h = (p - a cos beta) cos lat + (z - b sin beta) sin lat. The residuals are formed with
     // fused multiply-adds and b = a (1 - f) carried in two parts, so that only the rounding of
     // sin/cos (< 0.5 ulp) remains: |error| < ~7e-10 m for Earth-sized ellipsoids.
-    let (sl, cl) = lat.sin_cos();
     let (sb, cb) = beta.sin_cos();
     let (b_hi, b_lo) = two_part_polar_radius(a, f);
     let dp = (-a).mul_add(cb, p);

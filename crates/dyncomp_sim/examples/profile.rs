@@ -2,8 +2,19 @@
 //! and print best wall time, work counters and the per-model split of a profiled run.
 //!
 //!     cargo run --release -p dyncomp_sim --example profile -- cfg1.json [cfg2.json ...]
+//!
+//! Besides the wall time, the best CPU time of the calling thread is printed where Linux
+//! reports it (`/proc/thread-self/schedstat`): on a busy machine the wall time includes the
+//! waits for a core, the thread's CPU time does not (a run's look-ahead thread is not in it).
 
 use dyncomp_sim::{run, run_profiled, ScenarioConfig};
+
+/// CPU time of the calling thread [s] (Linux), None elsewhere.
+fn thread_cpu_s() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
 
 fn main() {
     let repeat: usize = std::env::var("REPEAT")
@@ -15,11 +26,16 @@ fn main() {
         let cfg: ScenarioConfig =
             serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
         let mut best = f64::INFINITY;
+        let mut best_cpu = f64::INFINITY;
         let mut stats = None;
         for _ in 0..repeat {
+            let c0 = thread_cpu_s();
             let t0 = std::time::Instant::now();
             let out = run(&cfg).unwrap_or_else(|e| panic!("{path}: {e}"));
             best = best.min(t0.elapsed().as_secs_f64());
+            if let (Some(c0), Some(c1)) = (c0, thread_cpu_s()) {
+                best_cpu = best_cpu.min(c1 - c0);
+            }
             stats = Some(out.stats);
         }
         let st = stats.expect("REPEAT must be at least 1");
@@ -29,10 +45,11 @@ fn main() {
             .profile
             .expect("profiled run returns a profile");
         println!(
-            "{} {}: best {:.3} ms, steps {}, evals {}, {:.3} us/eval",
+            "{} {}: best {:.3} ms (calling thread's CPU {:.3} ms), steps {}, evals {}, {:.3} us/eval",
             cfg.id,
             cfg.integrator.method.name(),
             best * 1e3,
+            best_cpu * 1e3,
             st.steps,
             st.derivative_evaluations,
             best * 1e6 / st.derivative_evaluations.max(1) as f64

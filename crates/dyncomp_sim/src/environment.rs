@@ -76,6 +76,7 @@ pub struct MetSettings {
 
 /// How the Earth orientation is formed at an evaluation.
 #[allow(clippy::large_enum_variant)] // one per run, never moved in the loop
+#[derive(Clone)]
 pub enum EarthMode {
     /// Refresh policy (JEOD's schedule): P, N, EqEq held (refreshed by the propagator every
     /// interval, [`Environment::refresh_earth_orientation`]), GAST from JEOD's GMST at every call.
@@ -119,6 +120,25 @@ pub struct SunMoonPos {
 }
 
 impl Environment {
+    /// A copy for the functions of time alone (Earth orientation in its current state,
+    /// ephemeris; no atmosphere, no profiling, empty caches): what the RK4 look-ahead thread
+    /// evaluates with (`crate::lookahead`).
+    pub fn time_only_copy(&self) -> Environment {
+        Environment {
+            time: self.time,
+            earth: self.earth.clone(),
+            polar: self.polar,
+            ephem: self.ephem.clone(),
+            met: None,
+            r_eq_m: self.r_eq_m,
+            flattening_inv: self.flattening_inv,
+            prof: Profiler::default(),
+            t_ecef_cache: Cell::new(None),
+            np_cache: Cell::new(None),
+            sun_moon_cache: Cell::new(None),
+        }
+    }
+
     /// Earth orientation at simulation time `t_s` (parity cache or exact).
     pub fn orientation(&self, t_s: f64) -> EarthOrientation {
         let t0 = self.prof.start();

@@ -14,6 +14,7 @@ pub mod config;
 pub mod dynamics;
 pub mod environment;
 mod kernels;
+mod lookahead;
 pub mod models;
 pub mod simulation;
 

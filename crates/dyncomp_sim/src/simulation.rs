@@ -23,6 +23,7 @@ use crate::config::{
 use crate::dynamics::{split, Dynamics, MassProperties, State};
 use crate::environment::{EarthMode, Environment, MetSettings, Profiler};
 use crate::kernels::{osculating_elements, w_inertial_from_lvlh_rate};
+use crate::lookahead::{stage_times, Lookahead, Needs, Schedule};
 use crate::models::{
     Body, Description, Drag, DragDensity, EarthGravity, ForceModel, GravityGradientTorque, Held,
     ThirdBody, TorqueModel, Wrenches,
@@ -286,6 +287,15 @@ fn dop853_atol(atol_m: f64) -> [f64; 13] {
     a
 }
 
+/// The RK4 look-ahead thread of a simulation (see `crate::lookahead`).
+enum LookaheadState {
+    /// Started by the first RK4 advance.
+    Unstarted,
+    Running(Lookahead),
+    /// Not used (profiled run, switched off, adaptive integrator, nothing to compute, one CPU).
+    Off,
+}
+
 /// A simulation of one resolved scenario that can be stepped: build it, advance it to a time,
 /// read its state and log rows there.
 pub struct Simulation {
@@ -301,6 +311,8 @@ pub struct Simulation {
     /// Times at which the quaternion is normalised under the at-restarts policy (RK4).
     restarts: Vec<f64>,
     prop: Propagator,
+    /// RK4: the functions of time computed ahead on a second thread.
+    lookahead: LookaheadState,
     /// Current time [s] and the integrator's state there.
     t: f64,
     y: State,
@@ -484,6 +496,12 @@ impl Simulation {
             t_end,
             restarts,
             prop,
+            // A profiled run does all the work on one thread, so that the split is of all of it.
+            lookahead: if profile {
+                LookaheadState::Off
+            } else {
+                LookaheadState::Unstarted
+            },
             t: 0.0,
             y: y0,
             met_extrapolated: None,
@@ -654,6 +672,12 @@ impl Simulation {
     /// active on [t_on, t_off), the drag density (constant, or MET at `t` under the step-start
     /// hold) and the step-start wind.
     fn held_at(&self, t: f64, y: &State) -> Result<Held, SimError> {
+        self.held_at_with(t, y, None)
+    }
+
+    /// [`Simulation::held_at`] with the J2000 -> Earth-fixed matrix of the step-start MET
+    /// already formed (`env.orientation(t).t_j2000_to_ecef`, by the look-ahead thread).
+    fn held_at_with(&self, t: f64, y: &State, t_ecef_met: Option<&Mat3>) -> Result<Held, SimError> {
         let mut h = Held::default();
         for w in &self.wrenches {
             if w.t_on_s <= t && t < w.t_off_s {
@@ -670,11 +694,13 @@ impl Simulation {
             match self.cfg.drag.constant_density_kgpm3 {
                 Some(rho) => h.rho_drag = rho,
                 None if self.policies.drag_inputs == DragInputHold::StepStart => {
-                    let m = self
-                        .dynamics
-                        .env
-                        .met_at(t, [y[0], y[1], y[2]])
-                        .map_err(|e| self.fail(t, e))?;
+                    let env = &self.dynamics.env;
+                    let r = [y[0], y[1], y[2]];
+                    let m = match t_ecef_met {
+                        Some(t_ecef) => env.met_in_frame(t, t_ecef, r, false),
+                        None => env.met_at(t, r),
+                    }
+                    .map_err(|e| self.fail(t, e))?;
                     h.rho_drag = m.density_kgpm3;
                     h.met_rho_temp = Some((m.density_kgpm3, m.temperature_k));
                 }
@@ -732,13 +758,33 @@ impl Simulation {
         }
         let every_step =
             self.policies.quaternion_normalisation == QuaternionNormalisation::EveryStep;
+        if let LookaheadState::Unstarted = self.lookahead {
+            self.lookahead = self.start_lookahead(dt, n0, refresh_every);
+        }
         let mut n = n0;
         let mut failure = None;
         while n < n_target {
             let t = n as f64 * dt;
-            let held = self.held_at(t, &self.y)?;
+            // This step's functions of time when the look-ahead thread has them (same bits as
+            // computing them here), else None and the evaluation computes them.
+            let has = match &mut self.lookahead {
+                LookaheadState::Running(l) => l.advance(n),
+                _ => false,
+            };
+            let (ahead, needs) = match &self.lookahead {
+                LookaheadState::Running(l) if has => (Some(l.current()), l.needs()),
+                _ => (None, Needs::default()),
+            };
+            let t_ecef_met = ahead.filter(|_| needs.met_frame).map(|a| &a.t_ecef_met);
+            let held = self.held_at_with(t, &self.y, t_ecef_met)?;
+            let times = stage_times(t, dt);
             let dynamics = &mut self.dynamics;
-            let mut sys = |tt: f64, yy: &State| eval_or_nan(dynamics, &mut failure, tt, yy, &held);
+            let mut sys = |tt: f64, yy: &State| {
+                if let Some(a) = ahead {
+                    a.prime(&dynamics.env, needs, &times, tt);
+                }
+                eval_or_nan(dynamics, &mut failure, tt, yy, &held)
+            };
             self.y = rk4_step(&mut sys, t, &self.y, dt);
             if every_step {
                 normalise_q(&mut self.y);
@@ -772,6 +818,42 @@ impl Simulation {
         };
         self.t = n as f64 * dt;
         Ok(())
+    }
+
+    /// Start the RK4 look-ahead thread for the rest of the run from step `n0` (Off when there
+    /// is nothing time-only to compute, or no second CPU or thread).
+    fn start_lookahead(&self, dt: f64, n0: u64, refresh_every: Option<u64>) -> LookaheadState {
+        let d = &self.dynamics;
+        let drag = &self.cfg.drag;
+        let needs = Needs {
+            t_ecef: d.need_earth_fixed,
+            sun_moon: !d.perturbations.is_empty() && d.env.ephem.is_some(),
+            met_frame: drag.enabled
+                && drag.constant_density_kgpm3.is_none()
+                && self.policies.drag_inputs == DragInputHold::StepStart
+                && d.env.met.is_some(),
+        };
+        let schedule = Schedule {
+            dt,
+            n0,
+            n_end: (self.t_end / dt).round() as u64,
+            refresh_every,
+        };
+        match Lookahead::start(&d.env, needs, schedule) {
+            Some(l) => LookaheadState::Running(l),
+            None => LookaheadState::Off,
+        }
+    }
+
+    /// Compute the RK4 loop's functions of time (Earth orientation, Sun and Moon) ahead on a
+    /// second thread (`on`, the default of an unprofiled run with two or more CPUs) or inline
+    /// in the stepping thread; both give the same bits. Takes effect at the next RK4 advance.
+    pub fn set_lookahead(&mut self, on: bool) {
+        self.lookahead = if on {
+            LookaheadState::Unstarted
+        } else {
+            LookaheadState::Off
+        };
     }
 
     fn advance_dop853(&mut self, t_s: f64) -> Result<(), SimError> {
