@@ -25,7 +25,7 @@ pub use config::{contract_schema, ScenarioConfig};
 pub fn contract_schema_text() -> String {
     serde_json::to_string_pretty(&contract_schema()).expect("the schema serialises")
 }
-pub use simulation::{run, run_profiled, Simulation};
+pub use simulation::{run, run_profiled, LookaheadMode, Simulation};
 
 /// Read the contract from JSON; an error names the path of the offending key
 /// (e.g. `integrator.method`).

@@ -110,6 +110,10 @@ pub(crate) struct Lookahead {
     pos: usize,
     /// The producer has stopped and every block it sent is consumed.
     done: bool,
+    /// Wait for the producer's block instead of computing inline (tests).
+    wait: bool,
+    /// Steps whose values came from the producer.
+    served: u64,
     /// The consumer's next step (the producer skips to it when it is behind).
     progress: Arc<AtomicU64>,
     stop: Arc<AtomicBool>,
@@ -119,7 +123,7 @@ pub(crate) struct Lookahead {
 impl Lookahead {
     /// Start a producer for `schedule` from a time-only copy of `env` (None: one CPU, nothing
     /// needed, or no thread could be started).
-    pub fn start(env: &Environment, needs: Needs, schedule: Schedule) -> Option<Self> {
+    pub fn start(env: &Environment, needs: Needs, schedule: Schedule, wait: bool) -> Option<Self> {
         if !needs.any() || schedule.n0 >= schedule.n_end {
             return None;
         }
@@ -146,6 +150,8 @@ impl Lookahead {
             cur: Vec::new(),
             pos: 0,
             done: false,
+            wait,
+            served: 0,
             progress,
             stop,
             handle: Some(handle),
@@ -154,6 +160,11 @@ impl Lookahead {
 
     pub fn needs(&self) -> Needs {
         self.needs
+    }
+
+    /// Steps whose values came from the producer so far.
+    pub fn served(&self) -> u64 {
+        self.served
     }
 
     /// Make step `n`'s values current when the producer has them (steps are asked in
@@ -171,6 +182,7 @@ impl Lookahead {
                 let k = n - first.n;
                 if k < self.cur.len() as u64 {
                     self.pos = k as usize;
+                    self.served += 1;
                     return true;
                 }
             }
@@ -178,7 +190,12 @@ impl Lookahead {
                 return false;
             }
             let Some(rx) = &self.rx else { return false };
-            match rx.try_recv() {
+            let got = if self.wait {
+                rx.recv().map_err(|_| TryRecvError::Disconnected)
+            } else {
+                rx.try_recv()
+            };
+            match got {
                 Ok(block) => {
                     let old = std::mem::replace(&mut self.cur, block);
                     if let Some(free) = &self.free {

@@ -287,10 +287,24 @@ fn dop853_atol(atol_m: f64) -> [f64; 13] {
     a
 }
 
+/// How the fixed-step (RK4) loop obtains its functions of time: the J2000 -> Earth-fixed
+/// matrices of the stage times and of the step-start MET, the Sun and Moon positions. Every
+/// mode gives the same bits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LookaheadMode {
+    /// Computed in the stepping thread.
+    Off,
+    /// Computed ahead on a second, lowest-priority thread; a step whose values are not ready
+    /// computes them itself (the default of an unprofiled run with two or more CPUs).
+    Auto,
+    /// As `Auto`, but the stepping thread waits for the second thread's values (tests).
+    Wait,
+}
+
 /// The RK4 look-ahead thread of a simulation (see `crate::lookahead`).
 enum LookaheadState {
-    /// Started by the first RK4 advance.
-    Unstarted,
+    /// Started by the first RK4 advance (true: wait for the producer).
+    Unstarted(bool),
     Running(Lookahead),
     /// Not used (profiled run, switched off, adaptive integrator, nothing to compute, one CPU).
     Off,
@@ -313,6 +327,8 @@ pub struct Simulation {
     prop: Propagator,
     /// RK4: the functions of time computed ahead on a second thread.
     lookahead: LookaheadState,
+    /// Steps served by look-aheads that were stopped (mode changes).
+    lookahead_served: u64,
     /// Current time [s] and the integrator's state there.
     t: f64,
     y: State,
@@ -500,8 +516,9 @@ impl Simulation {
             lookahead: if profile {
                 LookaheadState::Off
             } else {
-                LookaheadState::Unstarted
+                LookaheadState::Unstarted(false)
             },
+            lookahead_served: 0,
             t: 0.0,
             y: y0,
             met_extrapolated: None,
@@ -758,8 +775,8 @@ impl Simulation {
         }
         let every_step =
             self.policies.quaternion_normalisation == QuaternionNormalisation::EveryStep;
-        if let LookaheadState::Unstarted = self.lookahead {
-            self.lookahead = self.start_lookahead(dt, n0, refresh_every);
+        if let LookaheadState::Unstarted(wait) = self.lookahead {
+            self.lookahead = self.start_lookahead(dt, n0, refresh_every, wait);
         }
         let mut n = n0;
         let mut failure = None;
@@ -822,7 +839,13 @@ impl Simulation {
 
     /// Start the RK4 look-ahead thread for the rest of the run from step `n0` (Off when there
     /// is nothing time-only to compute, or no second CPU or thread).
-    fn start_lookahead(&self, dt: f64, n0: u64, refresh_every: Option<u64>) -> LookaheadState {
+    fn start_lookahead(
+        &self,
+        dt: f64,
+        n0: u64,
+        refresh_every: Option<u64>,
+        wait: bool,
+    ) -> LookaheadState {
         let d = &self.dynamics;
         let drag = &self.cfg.drag;
         let needs = Needs {
@@ -839,21 +862,30 @@ impl Simulation {
             n_end: (self.t_end / dt).round() as u64,
             refresh_every,
         };
-        match Lookahead::start(&d.env, needs, schedule) {
+        match Lookahead::start(&d.env, needs, schedule, wait) {
             Some(l) => LookaheadState::Running(l),
             None => LookaheadState::Off,
         }
     }
 
-    /// Compute the RK4 loop's functions of time (Earth orientation, Sun and Moon) ahead on a
-    /// second thread (`on`, the default of an unprofiled run with two or more CPUs) or inline
-    /// in the stepping thread; both give the same bits. Takes effect at the next RK4 advance.
-    pub fn set_lookahead(&mut self, on: bool) {
-        self.lookahead = if on {
-            LookaheadState::Unstarted
-        } else {
-            LookaheadState::Off
+    /// How the RK4 loop obtains its functions of time ([`LookaheadMode`]; all modes give the
+    /// same bits). Takes effect at the next RK4 advance; a running look-ahead thread is stopped.
+    pub fn set_lookahead(&mut self, mode: LookaheadMode) {
+        self.lookahead_served = self.lookahead_steps();
+        self.lookahead = match mode {
+            LookaheadMode::Off => LookaheadState::Off,
+            LookaheadMode::Auto => LookaheadState::Unstarted(false),
+            LookaheadMode::Wait => LookaheadState::Unstarted(true),
         };
+    }
+
+    /// RK4 steps so far whose functions of time came from the look-ahead thread.
+    pub fn lookahead_steps(&self) -> u64 {
+        self.lookahead_served
+            + match &self.lookahead {
+                LookaheadState::Running(l) => l.served(),
+                _ => 0,
+            }
     }
 
     fn advance_dop853(&mut self, t_s: f64) -> Result<(), SimError> {
