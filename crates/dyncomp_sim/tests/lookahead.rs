@@ -35,12 +35,11 @@ fn run_7d_like(duration_s: f64, log_interval_s: f64) -> ScenarioConfig {
     serde_json::from_value(v).unwrap()
 }
 
-/// Columns of a run in a mode (or its error text and time), and the steps the look-ahead
-/// served.
-fn run_mode(
-    cfg: &ScenarioConfig,
-    mode: LookaheadMode,
-) -> (Result<Vec<(String, Vec<f64>)>, String>, u64, u64) {
+/// The log columns of a run, or its error text.
+type Outcome = Result<Vec<(String, Vec<f64>)>, String>;
+
+/// A run in a mode: its outcome, the step starts the look-ahead served, the steps done.
+fn run_mode(cfg: &ScenarioConfig, mode: LookaheadMode) -> (Outcome, u64, u64) {
     let mut sim = Simulation::new(cfg).unwrap();
     sim.set_lookahead(mode);
     let mut err = None;
