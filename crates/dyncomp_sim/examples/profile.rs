@@ -3,11 +3,31 @@
 //!
 //!     cargo run --release -p dyncomp_sim --example profile -- cfg1.json [cfg2.json ...]
 //!
-//! Besides the wall time, the best CPU time of the calling thread is printed where Linux
+//! `LOOKAHEAD=off|auto|wait` runs the RK4 scenarios with that look-ahead mode (default: as
+//! `run`, i.e. auto). Besides the wall time, the best CPU time of the calling thread is printed where Linux
 //! reports it (`/proc/thread-self/schedstat`): on a busy machine the wall time includes the
 //! waits for a core, the thread's CPU time does not (a run's look-ahead thread is not in it).
 
-use dyncomp_sim::{run, run_profiled, ScenarioConfig};
+use dyncomp_sim::{
+    run, run_profiled, LookaheadMode, RunOutput, ScenarioConfig, SimError, Simulation,
+};
+
+/// `run`, with the look-ahead mode of `LOOKAHEAD` when it is set.
+fn run_mode(cfg: &ScenarioConfig) -> Result<RunOutput, SimError> {
+    let mode = match std::env::var("LOOKAHEAD").as_deref() {
+        Ok("off") => LookaheadMode::Off,
+        Ok("wait") => LookaheadMode::Wait,
+        Ok("auto") => LookaheadMode::Auto,
+        _ => return run(cfg),
+    };
+    let mut sim = Simulation::new(cfg)?;
+    sim.set_lookahead(mode);
+    for t in sim.log_times() {
+        sim.advance_to(t)?;
+        sim.log_row()?;
+    }
+    Ok(sim.finish())
+}
 
 /// CPU time of the calling thread [s] (Linux), None elsewhere.
 fn thread_cpu_s() -> Option<f64> {
@@ -31,7 +51,7 @@ fn main() {
         for _ in 0..repeat {
             let c0 = thread_cpu_s();
             let t0 = std::time::Instant::now();
-            let out = run(&cfg).unwrap_or_else(|e| panic!("{path}: {e}"));
+            let out = run_mode(&cfg).unwrap_or_else(|e| panic!("{path}: {e}"));
             best = best.min(t0.elapsed().as_secs_f64());
             if let (Some(c0), Some(c1)) = (c0, thread_cpu_s()) {
                 best_cpu = best_cpu.min(c1 - c0);

@@ -16,7 +16,8 @@
 //! block has not arrived is computed inline (and the producer, seeing the consumer's progress,
 //! skips ahead); a producer that stops (its ephemeris call failed, or the thread could not be
 //! started) leaves every later step to the inline path, which then meets the same error at the
-//! same step. With one CPU no thread is started. The producer runs at the lowest priority
+//! same step. With one CPU no thread is started; when the producer serves fewer than half of
+//! a window of 4096 steps (no idle core), the stepping thread stops it and goes inline. The producer runs at the lowest priority
 //! (nice 19 on Linux): on a busy machine it takes only idle time, and the stepping thread,
 //! finding no block ready, computes the values itself (as fast as without a look-ahead). Dropping the look-ahead stops and joins the
 //! thread (a producer blocked on a full channel is released by the dropped receiver).
@@ -34,6 +35,9 @@ use crate::environment::{Environment, SunMoonPos};
 const BLOCK: usize = 512;
 /// Blocks in flight (the channel's bound).
 const IN_FLIGHT: usize = 4;
+/// Steps per judgement of the look-ahead's use: when the producer served fewer than half of
+/// them (it gets no idle core), the stepping thread stops it and computes inline.
+const WINDOW: u64 = 8 * BLOCK as u64;
 
 /// What the producer computes (the consumer's models that need each part).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -114,6 +118,8 @@ pub(crate) struct Lookahead {
     wait: bool,
     /// Steps whose values came from the producer.
     served: u64,
+    /// Steps asked and served in the current judgement window.
+    window: (u64, u64),
     /// The consumer's next step (the producer skips to it when it is behind).
     progress: Arc<AtomicU64>,
     stop: Arc<AtomicBool>,
@@ -152,6 +158,7 @@ impl Lookahead {
             done: false,
             wait,
             served: 0,
+            window: (0, 0),
             progress,
             stop,
             handle: Some(handle),
@@ -160,6 +167,18 @@ impl Lookahead {
 
     pub fn needs(&self) -> Needs {
         self.needs
+    }
+
+    /// False when the producer served fewer than half of the last window's steps (the
+    /// machine has no idle core for it): the caller should stop it (drop) and go inline.
+    #[inline]
+    pub fn worthwhile(&mut self) -> bool {
+        let (asked, served) = self.window;
+        if asked < WINDOW {
+            return true;
+        }
+        self.window = (0, 0);
+        self.wait || 2 * served >= asked
     }
 
     /// Steps whose values came from the producer so far.
@@ -173,6 +192,7 @@ impl Lookahead {
     #[inline]
     pub fn advance(&mut self, n: u64) -> bool {
         self.progress.store(n, Ordering::Relaxed);
+        self.window.0 += 1;
         loop {
             // A block holds consecutive steps.
             if let Some(first) = self.cur.first() {
@@ -183,6 +203,7 @@ impl Lookahead {
                 if k < self.cur.len() as u64 {
                     self.pos = k as usize;
                     self.served += 1;
+                    self.window.1 += 1;
                     return true;
                 }
             }
@@ -277,6 +298,9 @@ fn produce(
         block.reserve(BLOCK);
         let mut failed = false;
         while block.len() < BLOCK && n < s.n_end {
+            if stop.load(Ordering::Relaxed) {
+                return;
+            }
             let times = stage_times(n as f64 * s.dt, s.dt);
             let mut e = StepAhead {
                 n,

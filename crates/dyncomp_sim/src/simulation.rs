@@ -784,6 +784,13 @@ impl Simulation {
             let t = n as f64 * dt;
             // This step's functions of time when the look-ahead thread has them (same bits as
             // computing them here), else None and the evaluation computes them.
+            if let LookaheadState::Running(l) = &mut self.lookahead {
+                if !l.worthwhile() {
+                    // No idle core for the producer: stop it, the rest of the run is inline.
+                    self.lookahead_served += l.served();
+                    self.lookahead = LookaheadState::Off;
+                }
+            }
             let has = match &mut self.lookahead {
                 LookaheadState::Running(l) => l.advance(n),
                 _ => false,
