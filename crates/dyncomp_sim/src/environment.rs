@@ -151,6 +151,8 @@ impl Environment {
             polar: self.polar,
             ephem: self.ephem.clone(),
             met: None,
+            met_fast: self.met_fast,
+            sun_moon_interp: self.sun_moon_interp.clone(),
             r_eq_m: self.r_eq_m,
             flattening_inv: self.flattening_inv,
             prof: Profiler::default(),
