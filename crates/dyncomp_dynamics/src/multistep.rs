@@ -313,6 +313,11 @@ impl<const N: usize> Multistep<N> {
         ((tk - t).abs() <= 1e-9 * t.abs().max(self.settings.h)).then_some(k as i64)
     }
 
+    /// Step \[s\].
+    pub fn h(&self) -> f64 {
+        self.settings.h
+    }
+
     /// Current time \[s\].
     pub fn t(&self) -> f64 {
         self.t

@@ -13,7 +13,7 @@ use dyncomp_frames::{
     EulerSequence, OrientationInterp, ParityEarthOrientation,
 };
 use dyncomp_gravity::SphericalHarmonics;
-use dyncomp_math::{inverse, mat_mul, mat_vec, transpose, Mat3, Vec3, ZERO3};
+use dyncomp_math::{inverse, mat_mul, mat_vec, norm, transpose, Mat3, Vec3, ZERO3};
 use dyncomp_time::TimeModel;
 use std::cell::{Cell, RefCell};
 
@@ -305,7 +305,11 @@ enum Propagator {
     /// Fixed-step Gauss-Jackson / summed Adams on the grid k * step, restarted (self-started
     /// by DOP853) at every segment bound like [`Propagator::Dop853`].
     GaussJackson {
+        /// `settings.h` is the step bound (`step_s`); each segment's step is chosen at its
+        /// start ([`gauss_jackson_step`]) when `step_angle_rad` is set.
         settings: MultistepSettings<13>,
+        step_angle_rad: Option<f64>,
+        log_interval_s: f64,
         bounds: Vec<f64>,
         seg: usize,
         stepper: Option<(Multistep<13>, Held)>,
@@ -314,6 +318,50 @@ enum Propagator {
 
 /// Default number of stored derivatives of gauss_jackson (measured: docs/models/integrators.md).
 pub const GAUSS_JACKSON_DEFAULT_ORDER: usize = 8;
+
+/// Calibrated constants of gauss_jackson's automatic step ([`gauss_jackson_step`]; measured on
+/// the catalogue, docs/models/integrators.md).
+pub const GJ_ECC_WEIGHT: f64 = 0.5;
+pub const GJ_RATE_CHANGE_WEIGHT: f64 = 2.5;
+
+/// gauss_jackson's step of a segment starting in state `y` with derivative `f`: the largest
+/// divisor of `log_interval_s` not above `h_max` nor `angle / rate`, with
+/// `rate = max(n_p (1 + e)^0.5, |w|, 2.5 |w'| / max(|w|, |w'|^0.5))`: `n_p = sqrt(mu (1 + e) /
+/// r_p^3)` the perigee angular rate of the osculating orbit (vis-viva `v_p / r_p`), `w` the body
+/// rate and `w'` its derivative (the rate's own time scale). The weights of `e` and `w'` are
+/// calibrated (docs/models/integrators.md).
+pub fn gauss_jackson_step(
+    log_interval_s: f64,
+    h_max: f64,
+    angle_rad: f64,
+    mu: f64,
+    y: &State,
+    f: &State,
+) -> f64 {
+    let (r, v, _, w) = split(y);
+    let el = osculating_elements(mu, r, v);
+    let (a, e) = (el[0], el[1]);
+    let r_p = a * (1.0 - e);
+    let n_p = if r_p > 0.0 {
+        (mu * (1.0 + e) / (r_p * r_p * r_p)).sqrt() * (1.0 + e).powf(GJ_ECC_WEIGHT)
+    } else {
+        0.0
+    };
+    let (wn, wd) = (norm(w), norm([f[10], f[11], f[12]]));
+    let w_change = if wd > 0.0 {
+        GJ_RATE_CHANGE_WEIGHT * wd / wn.max(wd.sqrt())
+    } else {
+        0.0
+    };
+    let rate = n_p.max(wn).max(w_change);
+    let target = if rate > 0.0 && rate.is_finite() {
+        h_max.min(angle_rad / rate)
+    } else {
+        h_max
+    };
+    let n = (log_interval_s / target - 1e-9).ceil().max(1.0);
+    log_interval_s / n
+}
 
 /// Per-component absolute tolerances of DOP853 from the contract's `atol` (read as metres):
 /// velocity scaled by 1e-3 1/s (orbital rate), quaternion by 1e-7 1/m (1 m at ~7000 km),
@@ -700,6 +748,8 @@ impl Simulation {
                             atol_vec: Some(dop853_atol(ic.atol)),
                         },
                     },
+                    step_angle_rad: ic.step_angle_rad,
+                    log_interval_s: cfg.log_interval_s,
                     bounds,
                     seg: 0,
                     stepper: None,
@@ -983,6 +1033,8 @@ impl Simulation {
         loop {
             let Propagator::GaussJackson {
                 settings,
+                step_angle_rad,
+                log_interval_s,
                 bounds,
                 seg,
                 stepper,
@@ -992,9 +1044,9 @@ impl Simulation {
             };
             let (a, b) = (bounds[*seg], bounds[*seg + 1]);
             let last = *seg + 2 == bounds.len();
-            let h = settings.h;
-            let on_grid = ((t_s / h).round() * h - t_s).abs() <= 1e-9 * t_s.abs().max(h);
-            if !on_grid && !bounds.contains(&t_s) {
+            let h = stepper.as_ref().map_or(settings.h, |(st, _)| st.h());
+            let on = |h: f64| ((t_s / h).round() * h - t_s).abs() <= 1e-9 * t_s.abs().max(h);
+            if !on(h) && !on(*log_interval_s) && !bounds.contains(&t_s) {
                 return Err(SimError::Usage {
                     scenario: self.cfg.id.clone(),
                     reason: format!(
@@ -1007,8 +1059,18 @@ impl Simulation {
                 if t_s == a || a == b {
                     return Ok(());
                 }
-                let settings = *settings;
+                let mut settings = *settings;
+                let (angle, dt_log) = (*step_angle_rad, *log_interval_s);
+                let mu = self.cfg.gravity.mu_earth_m3ps2;
                 let (st, held) = self.start_segment(a, |mut sys, y| {
+                    if let Some(angle) = angle {
+                        // one evaluation more per segment: the body rate's derivative
+                        let f0 = sys(a, y);
+                        let h = gauss_jackson_step(dt_log, settings.h, angle, mu, y, &f0);
+                        settings.h = h;
+                        settings.starter.h_init = h;
+                        settings.starter.h_max = h;
+                    }
                     Multistep::new(&mut sys, a, y, b, 0.0, &settings)
                 })?;
                 let Propagator::GaussJackson { stepper, .. } = &mut self.prop else {
@@ -1286,10 +1348,16 @@ impl Simulation {
                     cfg.integrator.step_s
                 ),
                 IntegratorMethod::GaussJackson => format!(
-                    "gauss_jackson: fixed step {} s, Gauss-Jackson (position) and summed Adams \
+                    "gauss_jackson: {}, Gauss-Jackson (position) and summed Adams \
                      (velocity, quaternion, rate) with {} stored derivatives, PECE; self-started \
                      by dop853 (rtol {:e}, atol {:e} m) at t = 0 and every wrench switch{}, {qn}",
-                    cfg.integrator.step_s,
+                    match cfg.integrator.step_angle_rad {
+                        None => format!("fixed step {} s", cfg.integrator.step_s),
+                        Some(ang) => format!(
+                            "step per segment: the largest divisor of the log interval <= {} s                              and <= {ang} rad / max(perigee rate, |w|) at the segment start",
+                            cfg.integrator.step_s
+                        ),
+                    },
                     cfg.integrator.order.unwrap_or(GAUSS_JACKSON_DEFAULT_ORDER),
                     cfg.integrator.rtol,
                     cfg.integrator.atol,
@@ -1488,4 +1556,49 @@ fn constants(cfg: &ScenarioConfig) -> Vec<(String, f64)> {
         ("mu_moon_m3ps2".into(), cfg.gravity.moon.mu_m3ps2),
         ("r_ref_gravity_m".into(), cfg.gravity.r_ref_m),
     ]
+}
+
+#[cfg(test)]
+mod gauss_jackson_step_tests {
+    use super::gauss_jackson_step;
+
+    const MU: f64 = 3.986004415e14;
+
+    /// State at perigee of an orbit of perigee radius `rp` and eccentricity `e`, body rate `w`.
+    fn state(rp: f64, e: f64, w: f64) -> [f64; 13] {
+        let mut y = [0.0; 13];
+        y[0] = rp;
+        y[4] = (MU * (1.0 + e) / rp).sqrt(); // vis-viva at perigee
+        y[6] = 1.0;
+        y[12] = w;
+        y
+    }
+
+    #[test]
+    fn step_is_the_largest_log_divisor_under_the_rule() {
+        let f = [0.0; 13];
+        // circular LEO: n = sqrt(mu / r^3) = 1.078e-3 rad/s at 7000 km, 0.036 / n = 33.4 s -> 30
+        let h = gauss_jackson_step(60.0, 60.0, 0.036, MU, &state(7.0e6, 0.0, 0.0), &f);
+        assert_eq!(h, 30.0);
+        // step_s bounds it
+        let h = gauss_jackson_step(60.0, 20.0, 0.036, MU, &state(7.0e6, 0.0, 0.0), &f);
+        assert_eq!(h, 20.0);
+        // hyperbolic e = 1.002 at 6878 km: n_p (1+e)^0.5 = 2.27e-3 -> 15.8 s -> 15
+        let h = gauss_jackson_step(60.0, 60.0, 0.036, MU, &state(6.878e6, 1.002, 0.0), &f);
+        assert_eq!(h, 15.0);
+        // a fast body rate (0.01 rad/s -> 3.6 s) on a 1-s log: 1 s; on a 60-s log: 60 / 17 s
+        assert_eq!(
+            gauss_jackson_step(1.0, 1.0, 0.036, MU, &state(7e6, 0.0, 0.01), &f),
+            1.0
+        );
+        assert_eq!(
+            gauss_jackson_step(60.0, 60.0, 0.036, MU, &state(7e6, 0.0, 0.01), &f),
+            60.0 / 17.0
+        );
+        // the body rate's change: |w'| = 1e-6 rad/s^2 at |w| = 1e-3 -> 2.5e-3 1/s -> 14.4 s -> 12
+        let mut fd = [0.0; 13];
+        fd[10] = 1e-6;
+        let h = gauss_jackson_step(60.0, 60.0, 0.036, MU, &state(7e6, 0.0, 1e-3), &fd);
+        assert_eq!(h, 12.0);
+    }
 }
