@@ -4,7 +4,11 @@ every catalogue scenario: max position error over the log rows against a converg
 the engine's time (best of ``--repeat``), one table.
 
     python benchmarks/multistep_accuracy.py [--scenarios RUN_3B RUN_7D] [--order 10]
-        [--step 60] [--repeat 3]
+        [--step 60] [--angle 0.036] [--repeat 3]
+
+Default: the fast mode's settings (GAUSS_JACKSON_AUTO: automatic step per segment, bounded by
+--step); ``--angle 0`` gives the fixed step --step. "dop853" is the fast mode before the switch
+(contract.DOP853).
 """
 
 from __future__ import annotations
@@ -19,7 +23,7 @@ import numpy as np
 
 from dyncomp import _core
 from dyncomp.catalogue import load_scenario, scenario_ids
-from dyncomp.catalogue.contract import GAUSS_JACKSON, gauss_jackson_step
+from dyncomp.catalogue.contract import DOP853, GAUSS_JACKSON_AUTO, gauss_jackson_step
 
 
 def _cols(out: dict, names: list[str]) -> np.ndarray:
@@ -52,22 +56,26 @@ def _errors(out: dict, conv: dict) -> tuple[float, float, float]:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenarios", nargs="*")
-    ap.add_argument("--order", type=int, default=GAUSS_JACKSON["order"])
-    ap.add_argument("--step", type=float, default=GAUSS_JACKSON["step_s"])
-    ap.add_argument("--rtol", type=float, default=GAUSS_JACKSON["rtol"])
-    ap.add_argument("--atol", type=float, default=GAUSS_JACKSON["atol"])
+    gja = GAUSS_JACKSON_AUTO
+    ap.add_argument("--order", type=int, default=gja["order"])
+    ap.add_argument("--step", type=float, default=gja["step_s"])
+    ap.add_argument("--angle", type=float, default=gja["step_angle_rad"])
+    ap.add_argument("--rtol", type=float, default=gja["rtol"])
+    ap.add_argument("--atol", type=float, default=gja["atol"])
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args(argv)
     ids = args.scenarios or scenario_ids()
     print(
-        f"gauss_jackson order {args.order}, step {args.step} s (self-starter rtol {args.rtol}, "
-        f"atol {args.atol}); dop853 = today's fast mode; errors vs dop853 rtol 1e-15 atol 1e-11"
+        f"gauss_jackson order {args.order}, step <= {args.step} s, step angle {args.angle} rad "
+        f"(0: fixed; self-starter rtol {args.rtol}, atol {args.atol}); dop853 = the fast mode "
+        "before gauss_jackson; errors vs dop853 rtol 1e-15 atol 1e-11; gj steps: multistep + "
+        "self-starter steps"
     )
     print(
-        "| scenario | gj evals | gj ms | gj max dr [m] | gj max dq | gj max dw [rad/s] "
+        "| scenario | gj steps | gj evals | gj ms | gj max dr [m] | gj max dq | gj max dw [rad/s] "
         "| dop853 evals | dop853 ms | dop853 max dr [m] | time ratio gj/dop853 |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     worst = 0.0
     for sid in ids:
         try:
@@ -75,20 +83,25 @@ def main(argv: list[str] | None = None) -> int:
         except Exception as exc:  # a scenario whose models are not built yet
             print(f"| {sid} | not run: {exc} |")
             continue
+        cfg["integrator"] = dict(DOP853)
         tight = copy.deepcopy(cfg)
         tight["integrator"].update(rtol=1e-15, atol=1e-11)
         conv = _core.run_scenario(json.dumps(tight))
         gj = copy.deepcopy(cfg)
         step = gauss_jackson_step(cfg["log_interval_s"], args.step)
         gj["integrator"] = dict(
-            GAUSS_JACKSON, step_s=step, order=args.order, rtol=args.rtol, atol=args.atol
+            GAUSS_JACKSON_AUTO, step_s=step, order=args.order, rtol=args.rtol, atol=args.atol
         )
+        if args.angle > 0:
+            gj["integrator"]["step_angle_rad"] = args.angle
+        else:
+            del gj["integrator"]["step_angle_rad"]
         tg, og = _best(json.dumps(gj), args.repeat)
         td, od = _best(json.dumps(cfg), args.repeat)
         eg, ed = _errors(og, conv), _errors(od, conv)
         worst = max(worst, eg[0])
         print(
-            f"| {sid} | {og['stats']['derivative_evaluations']} | {tg * 1e3:.2f} | {eg[0]:.2e} "
+            f"| {sid} | {og['stats']['steps']} | {og['stats']['derivative_evaluations']} | {tg * 1e3:.2f} | {eg[0]:.2e} "
             f"| {eg[1]:.1e} | {eg[2]:.1e} | {od['stats']['derivative_evaluations']} "
             f"| {td * 1e3:.2f} | {ed[0]:.2e} | {tg / td:.2f} |"
         )

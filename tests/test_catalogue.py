@@ -182,7 +182,15 @@ def test_engine_config_modes_and_units():
     ref = sc.to_engine_config("reference")["integrator"]
     par = sc.to_engine_config("reference-parity")["integrator"]
     print(ref, par)
-    assert ref == {"method": "dop853", "step_s": 60.0, "rtol": 1e-14, "atol": 1e-9}
+    # the fast mode: gauss_jackson with the automatic step (step_s its bound, 60 s log)
+    assert ref == {
+        "method": "gauss_jackson",
+        "step_s": 60.0,
+        "rtol": 1e-15,
+        "atol": 1e-11,
+        "order": 10,
+        "step_angle_rad": 0.036,
+    }
     assert par["method"] == "rk4_parity" and par["step_s"] == 0.03125
     st = sc.to_engine_config("reference")["initial_state"]
     # RPY [0, 85, 1] deg and 0.01 deg/s, converted to radians independently here

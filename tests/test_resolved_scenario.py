@@ -77,10 +77,14 @@ def legacy() -> dict[str, Any]:
     return json.loads(FIXTURE.read_text(encoding="utf-8"))
 
 
-def test_new_path_reproduces_the_dict_based_outputs(legacy):
+def test_new_path_reproduces_the_dict_based_outputs(legacy, monkeypatch):
     """Every scenario, both modes and both gravity-field overrides: the canonical JSON of the
     typed path (``settings_dict`` of the ``ResolvedScenario``; ``to_contract`` of it with the
-    located data) hashes to what the dict-based code of b89f9ec produced."""
+    located data) hashes to what the dict-based code of b89f9ec produced. b89f9ec's fast mode
+    was DOP853 (``contract.DOP853``), so its integrator settings are put back for the capture."""
+    from dyncomp.catalogue import contract
+
+    monkeypatch.setitem(contract.INTEGRATORS, "reference", contract.DOP853)
     now = capture_outputs()["scenarios"]
     assert sorted(now) == sorted(legacy["scenarios"]), "the catalogue's scenario ids changed"
     compared, differ = 0, []
@@ -272,7 +276,7 @@ def test_to_contract_is_pure_and_takes_the_data_as_given():
     a = to_contract(r, "reference", fake)
     assert a == to_contract(r, "reference", fake)
     assert a["gravity"]["field"]["path"] == str(Path("nowhere/GGM05C.gfc"))
-    assert a["integrator"]["method"] == "dop853" and "policies" not in a
+    assert a["integrator"]["method"] == "gauss_jackson" and "policies" not in a
     assert to_contract(r, "reference-parity", fake)["integrator"]["method"] == "rk4_parity"
     with pytest.raises(DyncompInputError, match="reference, reference-parity"):
         to_contract(r, "fast", fake)

@@ -30,7 +30,8 @@ from dyncomp.data import label as data_label
 
 MODES = ("reference", "reference-parity")
 
-# Integrator settings per mode. "reference": DOP853. The engine reads atol in metres and scales
+# Integrator settings per mode. "reference": gauss_jackson with the automatic step
+# (GAUSS_JACKSON_AUTO below); before it, DOP853 (kept as DOP853). The engine reads atol in metres and scales
 # it per state component (velocity x1e-3 /s, quaternion x1e-7 /m, rate x1e-10 /(m s)). Measured
 # on RUN_2 against closed-form Kepler over 28,800 s (max position error): rtol 1e-13 / atol 1e-6
 # -> 2.9e-5 m; 1e-13 / 1e-9 -> 7.8e-6 m; 1e-14 / 1e-9 -> 4.4e-7 m (435 steps, ~0.01 s). The
@@ -38,8 +39,22 @@ MODES = ("reference", "reference-parity")
 # rtol 1e-14 (still ~45 ulp, no step-size collapse in any scenario) and atol 1e-9 m are used.
 # step_s is only the initial step guess. "reference-parity": JEOD's fixed-step classical RK4 at
 # 32 Hz (SCENARIOS.md sec. 1); its tolerances are not used (kept valid for the contract).
+#: today's DOP853 settings (the fast mode's before gauss_jackson became its default)
+DOP853: dict[str, Any] = {"method": "dop853", "step_s": 60.0, "rtol": 1e-14, "atol": 1e-9}
+#: gauss_jackson with the automatic step per segment: the largest divisor of the log interval
+#: <= step_s and <= step_angle_rad / max(n_p (1+e)^0.5, |w|, 2.5 |w'| / max(|w|, |w'|^0.5)) at
+#: the segment start; order 10. Calibrated on all catalogue scenarios to <= 1e-6 m (position)
+#: and <= 2.1e-10 (quaternion) of converged DOP853 (docs/models/integrators.md).
+GAUSS_JACKSON_AUTO: dict[str, Any] = {
+    "method": "gauss_jackson",
+    "step_s": 60.0,
+    "rtol": 1e-15,
+    "atol": 1e-11,
+    "order": 10,
+    "step_angle_rad": 0.036,
+}
 INTEGRATORS: dict[str, dict[str, Any]] = {
-    "reference": {"method": "dop853", "step_s": 60.0, "rtol": 1e-14, "atol": 1e-9},
+    "reference": GAUSS_JACKSON_AUTO,
     "reference-parity": {"method": "rk4_parity", "step_s": 0.03125, "rtol": 1e-14, "atol": 1e-9},
 }
 #: the engine's fixed-step multistep method (Gauss-Jackson / summed Adams, PECE), allowed for
@@ -275,7 +290,7 @@ def to_contract(
     policies: str | Mapping[str, Any] | None = None,
 ) -> dict[str, Any]:
     """The engine's contract (``crates/dyncomp_sim/src/config.rs``, SI, radians) of a run of
-    ``r`` in ``mode`` ("reference": DOP853; "reference-parity": JEOD's RK4 at 0.03125 s) with
+    ``r`` in ``mode`` ("reference": gauss_jackson, automatic step; "reference-parity": JEOD's RK4 at 0.03125 s) with
     the data files ``data`` (:meth:`DataLocator.locate`). ``policies``: a preset name
     (:data:`POLICY_PRESETS`) or explicit evaluation policies; None: the engine's default for
     the mode's integrator (no ``policies`` key)."""
