@@ -1,4 +1,4 @@
-"""Freeze today's numbers: run the whole suite (every catalogue scenario on the fast DOP853
+"""Freeze today's numbers: run the whole suite (every catalogue scenario on the fast gauss_jackson
 "reference" and the JEOD-parity RK4 "reference-parity" federates, compared pair by pair and
 against JEOD's rows, plus the analytic checks) and write ``tests/baseline/baseline.json``:
 

@@ -1,4 +1,4 @@
-"""Today's numbers, frozen: every catalogue scenario on both reference federates (fast DOP853 and
+"""Today's numbers, frozen: every catalogue scenario on both reference federates (fast gauss_jackson and
 JEOD-parity RK4), column by column bit for bit against ``tests/baseline/baseline.json``
 (``scripts/make_baseline.py``), and the suite's verdicts and figures against its summary.
 

@@ -1,4 +1,4 @@
-"""Fast mode ("reference": DOP853, dense output, exact Earth orientation, everything evaluated
+"""Fast mode ("reference": gauss_jackson, automatic step, exact Earth orientation, all evaluated
 continuously) against parity mode ("reference-parity": JEOD's RK4 at 0.03125 s and JEOD's
 update schedule) on every scenario of the issue "translational environment".
 

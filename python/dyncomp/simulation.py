@@ -46,7 +46,7 @@ class Simulation:
         Scenario id of the catalogue (e.g. ``"RUN_6B"``) or a loaded
         :class:`dyncomp.catalogue.Scenario`.
     mode
-        ``"reference"`` (DOP853) or ``"reference-parity"`` (JEOD-parity RK4).
+        ``"reference"`` (gauss_jackson, automatic step) or ``"reference-parity"`` (JEOD-parity RK4).
     policies
         Optional evaluation policies of the contract: a preset name (``"jeod_parity"``,
         ``"exact"``, ``"fast"``) or a dict with ``earth_orientation`` (``"exact"``,

@@ -494,7 +494,8 @@ class Scenario:
         :func:`~dyncomp.catalogue.contract.to_contract` of :attr:`resolved` with the data files
         located on this machine (:class:`~dyncomp.catalogue.contract.DataLocator`).
 
-        ``mode``: "reference" (DOP853) or "reference-parity" (JEOD RK4, 0.03125 s).
+        ``mode``: "reference" (gauss_jackson, automatic step) or "reference-parity" (JEOD RK4,
+        0.03125 s).
         ``gravity_field``: use this field (name on the data search path) instead of the
         scenario's; see :meth:`deviations` / :meth:`run_settings` for the record of it.
         ``policies``: evaluation policies (a preset name or explicit); None: the mode's."""
