@@ -431,9 +431,11 @@ pub struct IntegratorConfig {
     /// Stored derivatives of gauss_jackson (2..=16; absent: 8). Not used by other methods.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub order: Option<usize>,
-    /// gauss_jackson's automatic step: at each segment start the step is the largest divisor
-    /// of the log interval <= min(step_s, this angle / max(n_p, |w|)), with n_p the perigee
-    /// angular rate of the osculating orbit and w the body rate [rad]. Absent: step_s fixed.
+    /// gauss_jackson's automatic step [rad]: at each segment start the step is the largest
+    /// divisor of the log interval <= min(step_s, this angle / rate), rate from the perigee
+    /// angular rate of the osculating orbit, the body rate and its derivative
+    /// (`simulation::gauss_jackson_step`); step_s is then only a bound (need not divide the log
+    /// interval). Absent: step_s is the fixed step.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub step_angle_rad: Option<f64>,
 }

@@ -709,9 +709,21 @@ impl Simulation {
             IntegratorMethod::GaussJackson => {
                 let dt = ic.step_s;
                 let per_log = (cfg.log_interval_s / dt).round();
+                if let Some(ang) = ic.step_angle_rad {
+                    if !positive(ang) {
+                        return Err(invalid(
+                            cfg,
+                            "integrator.step_angle_rad",
+                            format!("must be positive (rad), got {ang}"),
+                        ));
+                    }
+                }
+                // with the automatic step, step_s only bounds the chosen log-interval divisor
                 if !positive(dt)
-                    || per_log < 1.0
-                    || (per_log * dt - cfg.log_interval_s).abs() > 1e-12 * cfg.log_interval_s
+                    || (ic.step_angle_rad.is_none()
+                        && (per_log < 1.0
+                            || (per_log * dt - cfg.log_interval_s).abs()
+                                > 1e-12 * cfg.log_interval_s))
                 {
                     return Err(invalid(
                         cfg,
