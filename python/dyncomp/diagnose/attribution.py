@@ -36,7 +36,7 @@ MISSING_SWITCHES = (
     "field change (field_gemt1) changes both",
     "DE405 vs another ephemeris: only 'no third body' can be rerun",
     "integrator tolerance of the parity mode (fixed-step RK4) and JEOD's update schedule "
-    "details: only the two modes and DOP853's rtol/atol",
+    "details: only the two modes and a coarse DOP853 (rtol 1e-10)",
 )
 
 
@@ -117,8 +117,9 @@ def _parity(sc: Scenario, cfg: Cfg) -> Cfg:
 
 
 def _rtol(c: Cfg) -> None:
-    c["integrator"]["rtol"] = 1e-10
-    c["integrator"]["atol"] = 1e-6
+    # a coarse integrator whatever the reference mode's method is (its default is gauss_jackson,
+    # whose rtol/atol are only its self-starter's)
+    c["integrator"] = {"method": "dop853", "step_s": 60.0, "rtol": 1e-10, "atol": 1e-6}
 
 
 def _has_field(c: Cfg) -> bool:
@@ -170,7 +171,7 @@ CHANGES: tuple[Change, ...] = (
         "windows_-1s", "force/torque windows 1 s early", _edit(_windows(-1.0)), applies=_has_windows
     ),
     Change("parity_rk4", "JEOD-parity RK4 0.03125 s and JEOD's update schedule", _parity),
-    Change("rtol_1e-10", "DOP853 rtol 1e-10, atol 1e-6 instead of 1e-14, 1e-9", _edit(_rtol)),
+    Change("rtol_1e-10", "DOP853 rtol 1e-10, atol 1e-6 instead of the reference integrator", _edit(_rtol)),
 )
 CHANGES_BY_ID = {c.id: c for c in CHANGES}
 
