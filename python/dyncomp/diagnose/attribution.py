@@ -171,7 +171,11 @@ CHANGES: tuple[Change, ...] = (
         "windows_-1s", "force/torque windows 1 s early", _edit(_windows(-1.0)), applies=_has_windows
     ),
     Change("parity_rk4", "JEOD-parity RK4 0.03125 s and JEOD's update schedule", _parity),
-    Change("rtol_1e-10", "DOP853 rtol 1e-10, atol 1e-6 instead of the reference integrator", _edit(_rtol)),
+    Change(
+        "rtol_1e-10",
+        "DOP853 rtol 1e-10, atol 1e-6 instead of the reference integrator",
+        _edit(_rtol),
+    ),
 )
 CHANGES_BY_ID = {c.id: c for c in CHANGES}
 
