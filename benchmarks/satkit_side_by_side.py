@@ -8,8 +8,10 @@ satkit's JGM-3, dyncomp's GGM05C: same cost, other coefficients), 8 h, 481 outpu
 60 s. satkit: Gauss-Jackson 8 at 60 s and RKV98 at 1e-12, without and with Sun and Moon, no
 tides, no relativity, no drag; its 481 rows come from its dense output. dyncomp: the engine call
 of RUN_3B (8x8, exact IAU-76/80 at every evaluation), RUN_7A (4x4 + Sun/Moon) and RUN_7D (8x8 +
-Sun/Moon + MET drag), every Appendix A column logged, with today's fast mode (DOP853) and with
-the fixed-step multistep method (``gauss_jackson``, catalogue ``GAUSS_JACKSON`` settings). Times are the best of ``--repeat``
+Sun/Moon + MET drag), every Appendix A column logged: the fast mode's default (gauss_jackson with
+the automatic step, order 10), the former default (DOP853, ``contract.DOP853``), gauss_jackson at
+a fixed 30 s / order 8 (``contract.GAUSS_JACKSON``) and, for 7A/7D, the default with the ``fast``
+policies (interpolated Earth orientation and Sun/Moon, fast MET). Times are the best of ``--repeat``
 (propagation only: the scenario is resolved and the data loaded before timing). Each tool's
 accuracy is its max position error over the 481 rows against its own converged solution (satkit:
 RKV98 at 1e-14; dyncomp: DOP853 at rtol 1e-15). The ratios are dyncomp / satkit GJ8 (issue 13's
@@ -94,7 +96,7 @@ def satkit_runs(repeat: int, state: np.ndarray) -> dict[str, tuple[float, float]
 def dyncomp_runs(repeat: int) -> dict[str, tuple[float, float]]:
     from dyncomp import _core
     from dyncomp.catalogue import load_scenario
-    from dyncomp.catalogue.contract import GAUSS_JACKSON
+    from dyncomp.catalogue.contract import DOP853, GAUSS_JACKSON
 
     def pos(o) -> np.ndarray:
         c = o["columns"]
@@ -102,14 +104,20 @@ def dyncomp_runs(repeat: int) -> dict[str, tuple[float, float]]:
 
     out = {}
     for sid in ("RUN_3B", "RUN_7A", "RUN_7D"):
-        cfg = load_scenario(sid).to_engine_config("reference")
+        cfg = load_scenario(sid).to_engine_config("reference")  # the default: gauss_jackson auto
         tight = copy.deepcopy(cfg)
-        tight["integrator"]["rtol"] = 1e-15
-        tight["integrator"]["atol"] = 1e-11
+        tight["integrator"] = {**DOP853, "rtol": 1e-15, "atol": 1e-11}
         conv = _core.run_scenario(json.dumps(tight))
-        gj = copy.deepcopy(cfg)
-        gj["integrator"] = dict(GAUSS_JACKSON)
-        for label, c in (("dop853", cfg), ("gauss_jackson", gj)):
+        dop = copy.deepcopy(cfg)
+        dop["integrator"] = dict(DOP853)  # the fast mode's integrator before issue 13
+        gj8 = copy.deepcopy(cfg)
+        gj8["integrator"] = dict(GAUSS_JACKSON)  # fixed 30 s, order 8
+        runs = [("reference (default)", cfg), ("dop853", dop), ("gauss_jackson 30 s order 8", gj8)]
+        if sid != "RUN_3B":  # RUN_3B-class is timed with the exact IAU-76/80 at every evaluation
+            fast = copy.deepcopy(cfg)
+            fast["policies"] = "fast"
+            runs.append(("reference + policies fast", fast))
+        for label, c in runs:
             text = json.dumps(c)
             _core.run_scenario(text)  # data loaded once per process
             wall, res = _best(lambda text=text: _core.run_scenario(text), repeat)
