@@ -74,9 +74,87 @@ pub struct Dynamics {
     /// Some model needs the J2000 -> Earth-fixed matrix of each evaluation.
     pub need_earth_fixed: bool,
     pub evaluations: u64,
+    /// Remember the last evaluation (gauss_jackson: its log rows reuse the corrector's).
+    pub remember_last: bool,
+    last: Option<LastEval>,
+}
+
+/// The inputs and auxiliary outputs of one derivative evaluation.
+#[derive(Debug, Clone, Copy)]
+struct LastEval {
+    t_s: f64,
+    y: State,
+    held: Held,
+    aux: Aux,
+}
+
+/// The bits of the held quantities (with the `Option` tags), for an exact comparison.
+fn held_bits(h: &Held) -> [u64; 20] {
+    let mut b = [0u64; 20];
+    let vecs = [
+        h.f_wrench_struct,
+        h.tau_wrench_struct,
+        h.f_wrench_body,
+        h.tau_wrench_body,
+        h.wind_j2000.unwrap_or(ZERO3),
+    ];
+    for (i, x) in vecs.iter().flatten().enumerate() {
+        b[i] = x.to_bits();
+    }
+    let (rho, temp) = h.met_rho_temp.unwrap_or((0.0, 0.0));
+    b[15] = h.rho_drag.to_bits();
+    b[16] = u64::from(h.wind_j2000.is_some());
+    b[17] = u64::from(h.met_rho_temp.is_some());
+    b[18] = rho.to_bits();
+    b[19] = temp.to_bits();
+    b
 }
 
 impl Dynamics {
+    /// The models of a run (no evaluation remembered).
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        env: Environment,
+        earth: Box<dyn AccelerationModel>,
+        perturbations: Vec<Box<dyn AccelerationModel>>,
+        forces: Vec<Box<dyn ForceModel>>,
+        torques: Vec<Box<dyn TorqueModel>>,
+        mass: MassProperties,
+        rotation: bool,
+        need_earth_fixed: bool,
+    ) -> Self {
+        Self {
+            env,
+            earth,
+            perturbations,
+            forces,
+            torques,
+            mass,
+            rotation,
+            need_earth_fixed,
+            evaluations: 0,
+            remember_last: false,
+            last: None,
+        }
+    }
+
+    /// The auxiliary outputs of the last evaluation when it was at exactly (bit for bit) this
+    /// time, state and held quantities since the environment last changed (`remember_last`).
+    pub fn last_aux(&self, t_s: f64, y: &State, held: &Held) -> Option<Aux> {
+        let l = self.last.as_ref()?;
+        let same = l.t_s.to_bits() == t_s.to_bits()
+            && l.y.iter().zip(y).all(|(a, b)| a.to_bits() == b.to_bits())
+            && held_bits(&l.held) == held_bits(held);
+        same.then_some(l.aux)
+    }
+
+    /// Refresh the Earth orientation at `t_s` (see [`Environment::refresh_earth_orientation`]);
+    /// a remembered evaluation no longer holds.
+    pub fn refresh_earth_orientation(&mut self, t_s: f64) {
+        self.last = None;
+        self.env.refresh_earth_orientation(t_s);
+    }
+
     /// Translational and rotational state derivative: Newton's second law with the sum of the
     /// acceleration and force models, Euler's equation with the sum of the torques, quaternion
     /// kinematics (dyncomp_dynamics).
@@ -142,6 +220,14 @@ impl Dynamics {
             tau_ext_struct: forces.tau_ext_struct.unwrap_or(ZERO3),
             met_rho_temp: forces.met_rho_temp,
         };
+        if self.remember_last {
+            self.last = Some(LastEval {
+                t_s,
+                y: *y,
+                held: *held,
+                aux,
+            });
+        }
         Ok((dy, aux))
     }
 

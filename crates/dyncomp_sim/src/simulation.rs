@@ -574,27 +574,28 @@ impl Simulation {
         ];
         let need_earth_fixed =
             earth.field.is_some() || forces.iter().any(|f| f.needs_earth_fixed());
-        let dynamics = Dynamics {
+        let mut dynamics = Dynamics::new(
             env,
-            earth: Box::new(earth),
+            Box::new(earth),
             perturbations,
             forces,
             torques,
-            mass: MassProperties {
+            MassProperties {
                 mass_kg: m.mass_kg,
                 inertia: m.inertia_body_kgm2,
                 inertia_inv,
                 t_struct_to_body: m.t_struct_to_body,
                 t_body_struct: transpose(&m.t_struct_to_body),
             },
-            rotation: cfg.rotation,
+            cfg.rotation,
             need_earth_fixed,
-            evaluations: 0,
-        };
+        );
         let t_end = n_log as f64 * dt_log;
         let seq_lvlh = seq(cfg, "euler_sequences.lvlh", &cfg.euler_sequences.lvlh)?;
         let seq_j2000 = seq(cfg, "euler_sequences.j2000", &cfg.euler_sequences.j2000)?;
         let (prop, restarts) = Self::propagator(cfg, &pol, preset, t_end)?;
+        // gauss_jackson's log times are step points: a row reuses the corrector's evaluation.
+        dynamics.remember_last = matches!(prop, Propagator::GaussJackson { .. });
         Ok(Self {
             cfg: cfg.clone(),
             policies: pol,
@@ -986,7 +987,7 @@ impl Simulation {
             // (and before the log row) at every multiple of the interval.
             if let Some(k) = refresh_every {
                 if n % k == 0 {
-                    self.dynamics.env.refresh_earth_orientation(t1);
+                    self.dynamics.refresh_earth_orientation(t1);
                 }
             }
             if !every_step && self.restarts.contains(&t1) {
@@ -1252,7 +1253,7 @@ impl Simulation {
     fn refresh_if_due(&mut self, t: f64) {
         if let EarthOrientationPolicy::Refresh { interval_s } = self.policies.earth_orientation {
             if t > 0.0 && (t / interval_s).round() * interval_s == t {
-                self.dynamics.env.refresh_earth_orientation(t);
+                self.dynamics.refresh_earth_orientation(t);
             }
         }
     }
@@ -1279,13 +1280,22 @@ impl Simulation {
         let t = self.t;
         let y = self.state();
         let held = self.held_at(t, &y)?;
-        let evals = self.dynamics.evaluations;
-        let aux = self
-            .dynamics
-            .eval(t, &y, &held)
-            .map_err(|e| self.fail(t, e));
-        self.dynamics.evaluations = evals; // logging evaluations are not integration work
-        let (_, aux) = aux?;
+        // gauss_jackson: the corrector's final evaluation at this step point, at the integrated
+        // (unnormalised) state, whose attitude matrix is that of the logged (normalised)
+        // quaternion; else (or at a segment end, where the state is normalised and the held
+        // quantities switch) evaluate here.
+        let aux = match self.dynamics.last_aux(t, &self.y, &held) {
+            Some(aux) => aux,
+            None => {
+                let evals = self.dynamics.evaluations;
+                let aux = self
+                    .dynamics
+                    .eval(t, &y, &held)
+                    .map_err(|e| self.fail(t, e));
+                self.dynamics.evaluations = evals; // logging evaluations are not integration work
+                aux?.1
+            }
+        };
         let (r, v, q, w) = split(&y);
         let t_j2000_body = quat_to_transform(q);
         let t_lvlh_body = mat_mul(&t_j2000_body, &transpose(&lvlh_from_rv(r, v)));
